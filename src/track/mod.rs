@@ -8,7 +8,9 @@
 
 pub mod irregularity;
 pub mod lateral;
+pub mod structure;
 pub mod vertical;
+pub mod window;
 
 use serde::Deserialize;
 use std::path::Path;
@@ -18,6 +20,7 @@ use crate::config::ConfigError;
 pub use irregularity::{Irregularity, IrregularityParams, RailIrregularity, TrackIrregularity};
 pub use lateral::{LateralLoad, LateralParams, LateralTrack, Rail};
 pub use vertical::{PointLoad, VerticalTrack};
+pub use window::{RailLoad, RailPoint, TrackWindow};
 
 /// The rail's section and material.
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
@@ -81,6 +84,15 @@ pub struct WindowParams {
     pub modes_per_bay: usize,
 }
 
+/// The elastic track window that moves with a group of focused vehicles ([`window`]).
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+pub struct MovingWindowParams {
+    /// Track length kept ahead of the leading wheel and behind the trailing wheel [m].
+    pub margin: f64,
+    /// Beam elements per sleeper bay.
+    pub elements_per_bay: usize,
+}
+
 /// The whole vertical track table of one resource file.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 pub struct TrackParams {
@@ -91,6 +103,8 @@ pub struct TrackParams {
     pub ballast: BallastParams,
     pub subgrade: SpringDamper,
     pub window: WindowParams,
+    /// The finite-element window under the focused vehicles, table `[moving_window]`.
+    pub moving_window: MovingWindowParams,
     /// Lateral pads, fastening roll, rail torsion and sleeper lateral/roll data of the lateral
     /// and torsional model ([`lateral`]), table `[lateral]`.
     pub lateral: LateralParams,

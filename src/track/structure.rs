@@ -1,0 +1,414 @@
+//! A linear structure M ü + C u̇ + K u = f with banded matrices, advanced by Newmark's average
+//! acceleration: the integrator of the elastic track window ([`super::window`]).
+//!
+//! # Why implicit
+//!
+//! The finite-element rail has rotational degrees of freedom and short elements, whose highest
+//! frequencies (tens of kHz) would hold an explicit scheme to steps of 10⁻⁶ s. The quantities
+//! the product reports (wheel loads, Q/P, rail displacements during braking at ≤ 22 m/s) live
+//! below a few hundred Hz, so the track takes the vehicles' step (10⁻⁴ s) with the trapezoidal
+//! rule, which is unconditionally stable, conserves the energy of an undamped linear system
+//! exactly and has a period error of (ωh)²/12 (0.3 % at 100 Hz).
+//!
+//! # Cost
+//!
+//! The system is linear and time-invariant (the window is fixed to the ground between its
+//! moves by whole sleeper bays, which keep the matrices), so S = M + (h/2) C + (h²/4) K is
+//! factored once (banded Cholesky). A step is one sparse product with K and C and two banded
+//! triangular solves: O(n·b) with b the half bandwidth, no allocation.
+
+use std::collections::BTreeMap;
+
+/// Accumulates the mass, damping and stiffness entries of a structure with `n` degrees of
+/// freedom (symmetric: each pair is stored once).
+#[derive(Debug, Clone, Default)]
+pub struct StructureBuilder {
+    n: usize,
+    /// (row, column) with row ≥ column → [m, c, k].
+    entries: BTreeMap<(usize, usize), [f64; 3]>,
+}
+
+/// Which matrix an entry belongs to.
+const MASS: usize = 0;
+const DAMPING: usize = 1;
+const STIFFNESS: usize = 2;
+
+impl StructureBuilder {
+    pub fn new(n: usize) -> StructureBuilder {
+        StructureBuilder {
+            n,
+            entries: BTreeMap::new(),
+        }
+    }
+
+    fn add(&mut self, matrix: usize, i: usize, j: usize, value: f64) {
+        assert!(i < self.n && j < self.n, "degree of freedom out of range");
+        if value != 0.0 {
+            let key = if i >= j { (i, j) } else { (j, i) };
+            self.entries.entry(key).or_insert([0.0; 3])[matrix] += value;
+        }
+    }
+
+    /// Adds a symmetric element matrix `values` (row-major, dofs.len()²) on `dofs`.
+    fn add_element(&mut self, matrix: usize, dofs: &[usize], values: &[f64]) {
+        let d = dofs.len();
+        for (a, &i) in dofs.iter().enumerate() {
+            for (b, &j) in dofs.iter().enumerate().take(a + 1) {
+                self.add(matrix, i, j, values[a * d + b]);
+            }
+        }
+    }
+
+    pub fn add_mass_element(&mut self, dofs: &[usize], values: &[f64]) {
+        self.add_element(MASS, dofs, values);
+    }
+
+    pub fn add_stiffness_element(&mut self, dofs: &[usize], values: &[f64]) {
+        self.add_element(STIFFNESS, dofs, values);
+    }
+
+    /// A point mass (or inertia) on one degree of freedom.
+    pub fn add_mass(&mut self, dof: usize, mass: f64) {
+        self.add(MASS, dof, dof, mass);
+    }
+
+    /// A spring–damper on the linear combination e = Σ cᵢ uᵢ of `terms` (cᵢ, dof):
+    /// energy ½ k e², dissipation ½ c ė².
+    pub fn add_spring(&mut self, terms: &[(usize, f64)], stiffness: f64, damping: f64) {
+        // K += k c cᵀ over the full square, each stored (lower) entry taken from the pairs
+        // that land on it in the lower triangle (i ≥ j): exact also for a repeated dof.
+        for &(i, ci) in terms {
+            for &(j, cj) in terms {
+                if i >= j {
+                    self.add(STIFFNESS, i, j, stiffness * ci * cj);
+                    self.add(DAMPING, i, j, damping * ci * cj);
+                }
+            }
+        }
+    }
+
+    /// The structure, with S factored for Newmark steps of `h` [s], at rest.
+    pub fn build(&self, h: f64) -> LinearStructure {
+        let n = self.n;
+        let hbw = self.entries.keys().map(|&(i, j)| i - j).max().unwrap_or(0);
+        let mut rows: Vec<Vec<(usize, [f64; 3])>> = vec![Vec::new(); n];
+        for (&(i, j), &v) in &self.entries {
+            rows[i].push((j, v));
+            if i != j {
+                rows[j].push((i, v));
+            }
+        }
+        let mut row_start = Vec::with_capacity(n + 1);
+        let (mut column, mut values) = (Vec::new(), Vec::new());
+        row_start.push(0);
+        for row in rows.iter_mut() {
+            row.sort_by_key(|e| e.0);
+            for &(j, v) in row.iter() {
+                column.push(j as u32);
+                values.push(v);
+            }
+            row_start.push(column.len());
+        }
+        let mut s = LinearStructure {
+            n,
+            hbw,
+            h,
+            row_start,
+            column,
+            values,
+            factor: Vec::new(),
+            u: vec![0.0; n],
+            v: vec![0.0; n],
+            a: vec![0.0; n],
+            rhs: vec![0.0; n],
+        };
+        s.factor = s.banded(|[m, c, k]| m + 0.5 * h * c + 0.25 * h * h * k);
+        banded_cholesky(&mut s.factor, n, hbw);
+        s
+    }
+}
+
+/// A linear structure with its Newmark state (see the module documentation).
+#[derive(Debug, Clone)]
+pub struct LinearStructure {
+    n: usize,
+    /// Half bandwidth b: every entry has |i − j| ≤ b.
+    hbw: usize,
+    h: f64,
+    /// Both triangles of [M, C, K] in compressed rows.
+    row_start: Vec<usize>,
+    column: Vec<u32>,
+    values: Vec<[f64; 3]>,
+    /// Cholesky factor L of S, row-major band: `factor[i·(b+1) + b − (i − j)]` = L_ij.
+    factor: Vec<f64>,
+    /// Displacement, velocity, acceleration.
+    u: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
+    rhs: Vec<f64>,
+}
+
+impl LinearStructure {
+    pub fn dofs(&self) -> usize {
+        self.n
+    }
+
+    pub fn half_bandwidth(&self) -> usize {
+        self.hbw
+    }
+
+    pub fn step_size(&self) -> f64 {
+        self.h
+    }
+
+    pub fn displacement(&self) -> &[f64] {
+        &self.u
+    }
+
+    pub fn velocity(&self) -> &[f64] {
+        &self.v
+    }
+
+    pub fn acceleration(&self) -> &[f64] {
+        &self.a
+    }
+
+    /// The state [u, v, a] as one flat array (3n values).
+    pub fn write_state(&self, out: &mut [f64]) {
+        let n = self.n;
+        out[..n].copy_from_slice(&self.u);
+        out[n..2 * n].copy_from_slice(&self.v);
+        out[2 * n..3 * n].copy_from_slice(&self.a);
+    }
+
+    /// Sets the state from [`write_state`](Self::write_state)'s layout.
+    pub fn read_state(&mut self, state: &[f64]) {
+        let n = self.n;
+        self.u.copy_from_slice(&state[..n]);
+        self.v.copy_from_slice(&state[n..2 * n]);
+        self.a.copy_from_slice(&state[2 * n..3 * n]);
+    }
+
+    pub fn reset(&mut self) {
+        for x in self.u.iter_mut().chain(&mut self.v).chain(&mut self.a) {
+            *x = 0.0;
+        }
+    }
+
+    /// A band of the lower triangle of `pick([m, c, k])`, in the factor's layout.
+    fn banded(&self, pick: impl Fn([f64; 3]) -> f64) -> Vec<f64> {
+        let w = self.hbw + 1;
+        let mut band = vec![0.0; self.n * w];
+        for i in 0..self.n {
+            for e in self.row_start[i]..self.row_start[i + 1] {
+                let j = self.column[e] as usize;
+                if j <= i {
+                    band[i * w + self.hbw - (i - j)] = pick(self.values[e]);
+                }
+            }
+        }
+        band
+    }
+
+    /// One Newmark (average acceleration) step of h under the load `f` (held at the step's
+    /// end value; a step mean for the track's use).
+    pub fn step(&mut self, f: &[f64]) {
+        let (h, n) = (self.h, self.n);
+        let (hh4, h2) = (0.25 * h * h, 0.5 * h);
+        // Predictors ũ = u + h v + h²/4 a, ṽ = v + h/2 a, kept in u and v.
+        for i in 0..n {
+            self.u[i] += h * self.v[i] + hh4 * self.a[i];
+            self.v[i] += h2 * self.a[i];
+        }
+        for (i, (r, &fi)) in self.rhs.iter_mut().zip(f).enumerate() {
+            let mut sum = fi;
+            for e in self.row_start[i]..self.row_start[i + 1] {
+                let j = self.column[e] as usize;
+                let [_, c, k] = self.values[e];
+                sum -= k * self.u[j] + c * self.v[j];
+            }
+            *r = sum;
+        }
+        banded_solve(&self.factor, self.n, self.hbw, &mut self.rhs);
+        for i in 0..n {
+            let a = self.rhs[i];
+            self.u[i] += hh4 * a;
+            self.v[i] += h2 * a;
+            self.a[i] = a;
+        }
+    }
+
+    /// Static equilibrium K u = f (velocities and accelerations zero). Factors K: for
+    /// initialisation and tests, not for the time loop (it allocates).
+    pub fn set_static(&mut self, f: &[f64]) {
+        let mut k = self.banded(|[_, _, k]| k);
+        banded_cholesky(&mut k, self.n, self.hbw);
+        self.u.copy_from_slice(f);
+        banded_solve(&k, self.n, self.hbw, &mut self.u);
+        self.v.iter_mut().for_each(|x| *x = 0.0);
+        self.a.iter_mut().for_each(|x| *x = 0.0);
+    }
+
+    /// Moves the state `by` degrees of freedom towards the start (u_i ← u_{i+by}) and puts the
+    /// freed end at rest: the window's move along a periodic structure.
+    pub fn shift(&mut self, by: usize) {
+        let n = self.n;
+        for x in [&mut self.u, &mut self.v, &mut self.a] {
+            if by >= n {
+                x.iter_mut().for_each(|x| *x = 0.0);
+            } else {
+                x.copy_within(by.., 0);
+                x[n - by..].iter_mut().for_each(|x| *x = 0.0);
+            }
+        }
+    }
+
+    /// y = A x for A = `pick([m, c, k])`.
+    pub fn multiply(&self, pick: impl Fn([f64; 3]) -> f64, x: &[f64], y: &mut [f64]) {
+        for (i, yi) in y.iter_mut().enumerate() {
+            *yi = (self.row_start[i]..self.row_start[i + 1])
+                .map(|e| pick(self.values[e]) * x[self.column[e] as usize])
+                .sum();
+        }
+    }
+
+    /// Kinetic plus strain energy ½ vᵀ M v + ½ uᵀ K u [J].
+    pub fn energy(&self) -> f64 {
+        let mut work = vec![0.0; self.n];
+        self.multiply(|[m, _, _]| m, &self.v, &mut work);
+        let kinetic: f64 = work.iter().zip(&self.v).map(|(a, b)| a * b).sum();
+        self.multiply(|[_, _, k]| k, &self.u, &mut work);
+        let strain: f64 = work.iter().zip(&self.u).map(|(a, b)| a * b).sum();
+        0.5 * (kinetic + strain)
+    }
+
+    /// The dense matrix `pick([m, c, k])`, row-major (for tests and eigen analyses).
+    pub fn dense(&self, pick: impl Fn([f64; 3]) -> f64) -> Vec<f64> {
+        let n = self.n;
+        let mut out = vec![0.0; n * n];
+        for i in 0..n {
+            for e in self.row_start[i]..self.row_start[i + 1] {
+                out[i * n + self.column[e] as usize] = pick(self.values[e]);
+            }
+        }
+        out
+    }
+}
+
+/// In-place Cholesky factorisation of a symmetric positive definite band (layout of
+/// [`LinearStructure::factor`]).
+fn banded_cholesky(band: &mut [f64], n: usize, b: usize) {
+    let w = b + 1;
+    for i in 0..n {
+        let j0 = i.saturating_sub(b);
+        for j in j0..=i {
+            // L_ij = (A_ij − Σ_{k<j} L_ik L_jk) / L_jj, over the columns both rows reach.
+            let k0 = j0.max(j.saturating_sub(b));
+            let mut s = band[i * w + b - (i - j)];
+            for k in k0..j {
+                s -= band[i * w + b - (i - k)] * band[j * w + b - (j - k)];
+            }
+            if j == i {
+                assert!(s > 0.0, "track matrix not positive definite at dof {i}");
+                band[i * w + b] = s.sqrt();
+            } else {
+                band[i * w + b - (i - j)] = s / band[j * w + b];
+            }
+        }
+    }
+}
+
+/// Solves L Lᵀ x = rhs in place with the factor of [`banded_cholesky`].
+fn banded_solve(band: &[f64], n: usize, b: usize, x: &mut [f64]) {
+    let w = b + 1;
+    for i in 0..n {
+        let j0 = i.saturating_sub(b);
+        let row = &band[i * w + b - (i - j0)..i * w + b];
+        let s: f64 = row.iter().zip(&x[j0..i]).map(|(l, y)| l * y).sum();
+        x[i] = (x[i] - s) / band[i * w + b];
+    }
+    for i in (0..n).rev() {
+        x[i] /= band[i * w + b];
+        let xi = x[i];
+        let j0 = i.saturating_sub(b);
+        let row = &band[i * w + b - (i - j0)..i * w + b];
+        for (xj, l) in x[j0..i].iter_mut().zip(row) {
+            *xj -= l * xi;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two masses between three springs: the static solution and the undamped energy.
+    fn chain() -> StructureBuilder {
+        let mut b = StructureBuilder::new(2);
+        b.add_mass(0, 2.0);
+        b.add_mass(1, 3.0);
+        b.add_spring(&[(0, 1.0)], 100.0, 0.0);
+        b.add_spring(&[(0, 1.0), (1, -1.0)], 50.0, 0.0);
+        b.add_spring(&[(1, 1.0)], 80.0, 0.0);
+        b
+    }
+
+    #[test]
+    fn static_solution_of_a_spring_chain() {
+        let mut s = chain().build(1e-3);
+        s.set_static(&[10.0, 0.0]);
+        // K = [[150, −50], [−50, 130]], det = 17000.
+        assert!((s.displacement()[0] - 10.0 * 130.0 / 17000.0).abs() < 1e-14);
+        assert!((s.displacement()[1] - 10.0 * 50.0 / 17000.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn trapezoidal_rule_conserves_the_energy_of_an_undamped_chain() {
+        let mut s = chain().build(0.05);
+        s.set_static(&[10.0, -4.0]);
+        let e0 = s.energy();
+        let zero = [0.0; 2];
+        for _ in 0..1000 {
+            s.step(&zero);
+        }
+        assert!(
+            ((s.energy() - e0) / e0).abs() < 1e-12,
+            "{} vs {e0}",
+            s.energy()
+        );
+    }
+
+    #[test]
+    fn banded_solve_matches_a_dense_solve() {
+        // A random-ish banded SPD matrix: diagonally dominant, half bandwidth 2.
+        let n = 7;
+        let mut b = StructureBuilder::new(n);
+        for i in 0..n {
+            b.add_spring(&[(i, 1.0)], 10.0 + i as f64, 0.0);
+            if i + 2 < n {
+                b.add_spring(&[(i, 1.0), (i + 2, -0.5)], 3.0, 0.0);
+            }
+            if i + 1 < n {
+                b.add_spring(&[(i, 1.0), (i + 1, 1.0)], 2.0, 0.0);
+            }
+        }
+        let mut s = b.build(1.0);
+        assert_eq!(s.half_bandwidth(), 2);
+        let f: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).sin()).collect();
+        s.set_static(&f);
+        let k = s.dense(|[_, _, k]| k);
+        for i in 0..n {
+            let r: f64 = (0..n).map(|j| k[i * n + j] * s.displacement()[j]).sum();
+            assert!((r - f[i]).abs() < 1e-12, "row {i}: {r} vs {}", f[i]);
+        }
+    }
+
+    #[test]
+    fn a_spring_on_a_repeated_dof_counts_once() {
+        let mut b = StructureBuilder::new(1);
+        b.add_spring(&[(0, 1.0), (0, 1.0)], 1.0, 0.0);
+        let s = b.build(1.0);
+        // e = 2 u → energy ½ (2u)² → K = 4.
+        assert_eq!(s.dense(|[_, _, k]| k), vec![4.0]);
+    }
+}

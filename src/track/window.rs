@@ -1,0 +1,553 @@
+//! The elastic track under a group of focused vehicles (MODEL.md §8, issue 4): both rails as
+//! finite-element Euler–Bernoulli beams in vertical and lateral bending and torsion on discrete
+//! supports, rigid sleepers (vertical and roll through the two half sleepers, lateral), ballast
+//! blocks with shear coupling, subgrade — over a window fixed to the ground that moves forward
+//! by whole sleeper bays to stay under the vehicles.
+//!
+//! # Why finite elements, not modes
+//!
+//! The modal rails of [`super::vertical`] and [`super::lateral`] (sine modes of a pinned
+//! window) are the reference models, tested against the closed forms. Under moving vehicles they
+//! have two costs: every mode is coupled to every support (a dense n × N projection per step),
+//! and the window cannot move without re-projecting all modes. Hermite beam elements with
+//! nodes at the sleepers (and between) give banded matrices: a step costs O(dofs × bandwidth),
+//! and moving the window by one bay is an index shift of the state, exact because the structure
+//! is periodic. Between nodes the rail carries no foundation, so the cubic element is exact in
+//! statics for loads at the nodes; with two elements per bay the pinned–pinned frequency is
+//! 0.4 % above its closed form, with four 0.03 % (tests/track_window.rs).
+//!
+//! # Degrees of freedom (track frame: x forward, y right, z down, rail 0 = left at y = −g/2)
+//!
+//! - per rail node: vertical w and slope w′ (one system per rail); lateral v and slope v′ at the
+//!   shear centre and roll φ (one system for both rails). The head moves laterally by v + hφ,
+//!   the fastening's line of action (the foot) by v − dφ.
+//! - per sleeper: the two half sleepers' vertical z_s (their difference is the sleeper roll
+//!   θ_s = (z_sR − z_sL)/g), the sleeper's lateral y_s; per rail seat one ballast block z_b.
+//!
+//! The vertical and lateral systems share only the fastening roll spring k_pθ(φ − θ_s): its
+//! φ² part is implicit in the lateral system, its cross and θ_s² parts are taken from the
+//! state at the start of the step (explicit; the spring is 10³ times softer than the sleeper's
+//! ballast support, so this lag is far inside stability and accuracy). The rotary inertia of
+//! the rail's bending and the offset of its centroid from the shear centre are neglected.
+//!
+//! The rails are pinned at the window's first and last sleeper, as the modal rails one bay
+//! beyond their outer sleepers: so the pinned–pinned mode of the discretely supported rail (a
+//! half sine in every bay, nodes on every support) is a mode of the window, exactly as on an
+//! infinite track, and free window ends cannot ring in the band around it.
+//!
+//! # Integration
+//!
+//! Newmark's average acceleration ([`super::structure`]) at the vehicles' step; the loads are
+//! the step means of the wheel forces at the wheels' mid-step positions.
+
+use super::structure::{LinearStructure, StructureBuilder};
+use super::TrackParams;
+
+/// A wheel's force on one rail: downward vertical force, lateral force at the head (+y right,
+/// track frame), at a ground position.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RailLoad {
+    /// Ground position along the track [m].
+    pub x: f64,
+    /// 0 left, 1 right.
+    pub rail: usize,
+    /// Vertical force on the rail, downward [N].
+    pub vertical: f64,
+    /// Lateral force on the rail head, +y to the right [N]; its lever about the shear centre
+    /// is accounted for by the model.
+    pub lateral: f64,
+    /// Further roll moment on the rail about +x [N m] (e.g. a vertical force's offset from
+    /// the rail's centre line).
+    pub moment: f64,
+}
+
+/// Rail motion at one point: vertical displacement (down) and head lateral displacement
+/// (+y right) with their rates.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RailPoint {
+    pub vertical: f64,
+    pub vertical_rate: f64,
+    pub lateral: f64,
+    pub lateral_rate: f64,
+}
+
+/// How a periodic structure's dofs are numbered: per bay the first node's dofs, the support
+/// dofs, then the bay's further nodes; after the last bay one terminal node with its supports.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Layout {
+    elements_per_bay: usize,
+    node_dofs: usize,
+    support_dofs: usize,
+}
+
+impl Layout {
+    fn stride(&self) -> usize {
+        self.elements_per_bay * self.node_dofs + self.support_dofs
+    }
+
+    fn dofs(&self, bays: usize) -> usize {
+        bays * self.stride() + self.node_dofs + self.support_dofs
+    }
+
+    /// First dof of global node g (g = bay·e + j).
+    fn node(&self, g: usize) -> usize {
+        let (bay, j) = (g / self.elements_per_bay, g % self.elements_per_bay);
+        if j == 0 {
+            bay * self.stride()
+        } else {
+            bay * self.stride() + self.node_dofs + self.support_dofs + (j - 1) * self.node_dofs
+        }
+    }
+
+    /// First support dof of sleeper `bay`.
+    fn support(&self, bay: usize) -> usize {
+        bay * self.stride() + self.node_dofs
+    }
+}
+
+const VERTICAL: Layout = Layout {
+    elements_per_bay: 0,
+    node_dofs: 2,
+    support_dofs: 2,
+};
+const LATERAL: Layout = Layout {
+    elements_per_bay: 0,
+    node_dofs: 6,
+    support_dofs: 1,
+};
+
+/// Stiffness of the springs that pin the rails at the window's end sleepers (displacement and
+/// roll; the slopes stay free) [N/m, N m/rad]: 10⁴ times the pad, far above any track
+/// stiffness, yet well conditioned next to it.
+const END_PIN_STIFFNESS: f64 = 1e12;
+
+/// The elastic track of one window (see the module documentation).
+#[derive(Debug, Clone)]
+pub struct TrackWindow {
+    params: TrackParams,
+    bays: usize,
+    elements_per_bay: usize,
+    element_length: f64,
+    /// Ground position of sleeper 0 [m].
+    origin: f64,
+    vertical_layout: Layout,
+    lateral_layout: Layout,
+    vertical: [LinearStructure; 2],
+    lateral: LinearStructure,
+    vertical_load: [Vec<f64>; 2],
+    lateral_load: Vec<f64>,
+}
+
+/// Hermite cubic shape functions on an element of length l at ξ ∈ [0, 1]: [N₁, N₂, N₃, N₄] for
+/// [u₁, u₁′, u₂, u₂′], and their derivatives d/dx.
+fn hermite(xi: f64, l: f64) -> [f64; 4] {
+    let (x2, x3) = (xi * xi, xi * xi * xi);
+    [
+        1.0 - 3.0 * x2 + 2.0 * x3,
+        l * (xi - 2.0 * x2 + x3),
+        3.0 * x2 - 2.0 * x3,
+        l * (x3 - x2),
+    ]
+}
+
+fn beam_stiffness(ei: f64, l: f64) -> [f64; 16] {
+    let c = ei / (l * l * l);
+    let (l1, l2) = (l, l * l);
+    [
+        12.0 * c,
+        6.0 * l1 * c,
+        -12.0 * c,
+        6.0 * l1 * c,
+        6.0 * l1 * c,
+        4.0 * l2 * c,
+        -6.0 * l1 * c,
+        2.0 * l2 * c,
+        -12.0 * c,
+        -6.0 * l1 * c,
+        12.0 * c,
+        -6.0 * l1 * c,
+        6.0 * l1 * c,
+        2.0 * l2 * c,
+        -6.0 * l1 * c,
+        4.0 * l2 * c,
+    ]
+}
+
+fn beam_mass(m: f64, l: f64) -> [f64; 16] {
+    let c = m * l / 420.0;
+    let (l1, l2) = (l, l * l);
+    [
+        156.0 * c,
+        22.0 * l1 * c,
+        54.0 * c,
+        -13.0 * l1 * c,
+        22.0 * l1 * c,
+        4.0 * l2 * c,
+        13.0 * l1 * c,
+        -3.0 * l2 * c,
+        54.0 * c,
+        13.0 * l1 * c,
+        156.0 * c,
+        -22.0 * l1 * c,
+        -13.0 * l1 * c,
+        -3.0 * l2 * c,
+        -22.0 * l1 * c,
+        4.0 * l2 * c,
+    ]
+}
+
+impl TrackWindow {
+    /// A window of `bays` sleeper bays (`bays + 1` sleepers) starting at ground position
+    /// `origin`, `elements_per_bay` beam elements per bay, for Newmark steps of `step` [s].
+    pub fn new(
+        params: &TrackParams,
+        bays: usize,
+        elements_per_bay: usize,
+        origin: f64,
+        step: f64,
+    ) -> TrackWindow {
+        assert!(bays >= 1 && elements_per_bay >= 1, "empty track window");
+        let vertical_layout = Layout {
+            elements_per_bay,
+            ..VERTICAL
+        };
+        let lateral_layout = Layout {
+            elements_per_bay,
+            ..LATERAL
+        };
+        let element_length = params.sleeper.spacing / elements_per_bay as f64;
+        let vertical = Self::vertical_structure(params, vertical_layout, bays, element_length);
+        let lateral = Self::lateral_structure(params, lateral_layout, bays, element_length);
+        let (vertical, lateral) = (vertical.build(step), lateral.build(step));
+        TrackWindow {
+            params: params.clone(),
+            bays,
+            elements_per_bay,
+            element_length,
+            origin,
+            vertical_layout,
+            lateral_layout,
+            vertical_load: [vec![0.0; vertical.dofs()], vec![0.0; vertical.dofs()]],
+            lateral_load: vec![0.0; lateral.dofs()],
+            vertical: [vertical.clone(), vertical],
+            lateral,
+        }
+    }
+
+    fn vertical_structure(
+        p: &TrackParams,
+        layout: Layout,
+        bays: usize,
+        l: f64,
+    ) -> StructureBuilder {
+        let mut b = StructureBuilder::new(layout.dofs(bays));
+        let (k_e, m_e) = (
+            beam_stiffness(p.rail.bending_stiffness(), l),
+            beam_mass(p.rail.mass_per_length, l),
+        );
+        for g in 0..bays * layout.elements_per_bay {
+            let (n1, n2) = (layout.node(g), layout.node(g + 1));
+            let dofs = [n1, n1 + 1, n2, n2 + 1];
+            b.add_stiffness_element(&dofs, &k_e);
+            b.add_mass_element(&dofs, &m_e);
+        }
+        for end in [0, bays * layout.elements_per_bay] {
+            b.add_spring(&[(layout.node(end), 1.0)], END_PIN_STIFFNESS, 0.0);
+        }
+        for s in 0..=bays {
+            let (w, zs, zb) = (
+                layout.node(s * layout.elements_per_bay),
+                layout.support(s),
+                layout.support(s) + 1,
+            );
+            b.add_spring(&[(w, 1.0), (zs, -1.0)], p.pad.stiffness, p.pad.damping);
+            b.add_spring(
+                &[(zs, 1.0), (zb, -1.0)],
+                p.ballast.stiffness,
+                p.ballast.damping,
+            );
+            b.add_spring(&[(zb, 1.0)], p.subgrade.stiffness, p.subgrade.damping);
+            b.add_mass(zs, p.sleeper.half_mass);
+            b.add_mass(zb, p.ballast.mass);
+            if s < bays {
+                let next = layout.support(s + 1) + 1;
+                b.add_spring(
+                    &[(zb, 1.0), (next, -1.0)],
+                    p.ballast.shear_stiffness,
+                    p.ballast.shear_damping,
+                );
+            }
+        }
+        b
+    }
+
+    fn lateral_structure(p: &TrackParams, layout: Layout, bays: usize, l: f64) -> StructureBuilder {
+        let lat = &p.lateral;
+        let mut b = StructureBuilder::new(layout.dofs(bays));
+        let (k_e, m_e) = (
+            beam_stiffness(p.lateral_bending_stiffness(), l),
+            beam_mass(p.rail.mass_per_length, l),
+        );
+        let gk = lat.shear_modulus * lat.torsion_constant / l;
+        let k_t = [gk, -gk, -gk, gk];
+        let j = lat.polar_inertia_per_length * l / 6.0;
+        let m_t = [2.0 * j, j, j, 2.0 * j];
+        for g in 0..bays * layout.elements_per_bay {
+            let (n1, n2) = (layout.node(g), layout.node(g + 1));
+            for rail in 0..2 {
+                let (a, c) = (n1 + 3 * rail, n2 + 3 * rail);
+                b.add_stiffness_element(&[a, a + 1, c, c + 1], &k_e);
+                b.add_mass_element(&[a, a + 1, c, c + 1], &m_e);
+                b.add_stiffness_element(&[a + 2, c + 2], &k_t);
+                b.add_mass_element(&[a + 2, c + 2], &m_t);
+            }
+        }
+        for end in [0, bays * layout.elements_per_bay] {
+            for rail in 0..2 {
+                let (v, phi) = (layout.node(end) + 3 * rail, layout.node(end) + 3 * rail + 2);
+                b.add_spring(&[(v, 1.0)], END_PIN_STIFFNESS, 0.0);
+                b.add_spring(&[(phi, 1.0)], END_PIN_STIFFNESS, 0.0);
+            }
+        }
+        for s in 0..=bays {
+            let node = layout.node(s * layout.elements_per_bay);
+            let ys = layout.support(s);
+            for rail in 0..2 {
+                let (v, phi) = (node + 3 * rail, node + 3 * rail + 2);
+                b.add_spring(
+                    &[(v, 1.0), (phi, -lat.foot_depth), (ys, -1.0)],
+                    lat.pad_stiffness,
+                    lat.pad_damping,
+                );
+                b.add_spring(&[(phi, 1.0)], lat.roll_stiffness, lat.roll_damping);
+            }
+            b.add_mass(ys, 2.0 * p.sleeper.half_mass);
+            b.add_spring(&[(ys, 1.0)], lat.ballast_stiffness, lat.ballast_damping);
+        }
+        b
+    }
+
+    pub fn params(&self) -> &TrackParams {
+        &self.params
+    }
+
+    pub fn bays(&self) -> usize {
+        self.bays
+    }
+
+    pub fn elements_per_bay(&self) -> usize {
+        self.elements_per_bay
+    }
+
+    /// Window length L = bays × spacing [m].
+    pub fn length(&self) -> f64 {
+        self.bays as f64 * self.params.sleeper.spacing
+    }
+
+    /// Ground position of the window's first sleeper [m].
+    pub fn origin(&self) -> f64 {
+        self.origin
+    }
+
+    /// Degrees of freedom: [vertical per rail, lateral].
+    pub fn dofs(&self) -> [usize; 2] {
+        [self.vertical[0].dofs(), self.lateral.dofs()]
+    }
+
+    /// The element containing ground position x and the local coordinate ξ, or None outside.
+    fn locate(&self, x: f64) -> Option<(usize, f64)> {
+        let s = (x - self.origin) / self.element_length;
+        let elements = self.bays * self.elements_per_bay;
+        if !(0.0..=elements as f64).contains(&s) {
+            return None;
+        }
+        let g = (s.floor() as usize).min(elements - 1);
+        Some((g, s - g as f64))
+    }
+
+    /// Rail `rail`'s motion at ground position x (zero outside the window).
+    pub fn rail_point(&self, rail: usize, x: f64) -> RailPoint {
+        let Some((g, xi)) = self.locate(x) else {
+            return RailPoint::default();
+        };
+        let n = hermite(xi, self.element_length);
+        let (lv, ll) = (self.vertical_layout, self.lateral_layout);
+        let (v1, v2) = (lv.node(g), lv.node(g + 1));
+        let vdofs = [v1, v1 + 1, v2, v2 + 1];
+        let vs = &self.vertical[rail];
+        let sum = |u: &[f64], dofs: &[usize; 4]| -> f64 {
+            n.iter().zip(dofs).map(|(ni, &d)| ni * u[d]).sum()
+        };
+        let (l1, l2) = (ll.node(g) + 3 * rail, ll.node(g + 1) + 3 * rail);
+        let ldofs = [l1, l1 + 1, l2, l2 + 1];
+        let h = self.params.lateral.head_height;
+        let roll = |u: &[f64]| (1.0 - xi) * u[l1 + 2] + xi * u[l2 + 2];
+        let lu = self.lateral.displacement();
+        let lvel = self.lateral.velocity();
+        RailPoint {
+            vertical: sum(vs.displacement(), &vdofs),
+            vertical_rate: sum(vs.velocity(), &vdofs),
+            lateral: sum(lu, &ldofs) + h * roll(lu),
+            lateral_rate: sum(lvel, &ldofs) + h * roll(lvel),
+        }
+    }
+
+    /// Vertical displacement (down) of sleeper s's half under `rail` [m].
+    pub fn sleeper_vertical(&self, rail: usize, s: usize) -> f64 {
+        self.vertical[rail].displacement()[self.vertical_layout.support(s)]
+    }
+
+    /// Fills the load vectors from `loads` (loads outside the window are ignored).
+    fn assemble_loads(&mut self, loads: &[RailLoad]) {
+        for f in self.vertical_load.iter_mut() {
+            f.iter_mut().for_each(|x| *x = 0.0);
+        }
+        self.lateral_load.iter_mut().for_each(|x| *x = 0.0);
+        let (lv, ll) = (self.vertical_layout, self.lateral_layout);
+        let h = self.params.lateral.head_height;
+        for load in loads {
+            let Some((g, xi)) = self.locate(load.x) else {
+                continue;
+            };
+            let n = hermite(xi, self.element_length);
+            let (v1, v2) = (lv.node(g), lv.node(g + 1));
+            let f = &mut self.vertical_load[load.rail];
+            for (d, ni) in [v1, v1 + 1, v2, v2 + 1].into_iter().zip(n) {
+                f[d] += ni * load.vertical;
+            }
+            let (l1, l2) = (ll.node(g) + 3 * load.rail, ll.node(g + 1) + 3 * load.rail);
+            for (d, ni) in [l1, l1 + 1, l2, l2 + 1].into_iter().zip(n) {
+                self.lateral_load[d] += ni * load.lateral;
+            }
+            // The head force's lever h about the shear centre, on the linear roll shape.
+            let roll = h * load.lateral + load.moment;
+            self.lateral_load[l1 + 2] += (1.0 - xi) * roll;
+            self.lateral_load[l2 + 2] += xi * roll;
+        }
+        self.add_roll_coupling();
+    }
+
+    /// The explicit part of the fastening roll springs k_pθ(φ − θ_s) (module documentation):
+    /// on each rail's roll the pull k_pθ θ_s + c_pθ θ̇_s, on the half sleepers the fastening
+    /// moment M = Σ_rails [k_pθ(φ − θ_s) + c_pθ(φ̇ − θ̇_s)] as the force pair ∓M/g.
+    fn add_roll_coupling(&mut self) {
+        let lat = &self.params.lateral;
+        let (k, c, g) = (lat.roll_stiffness, lat.roll_damping, lat.rail_seat_spacing);
+        let (lv, ll) = (self.vertical_layout, self.lateral_layout);
+        let (lu, lvel) = (self.lateral.displacement(), self.lateral.velocity());
+        for s in 0..=self.bays {
+            let zs = lv.support(s);
+            let (z, zd) = (
+                |r: usize| self.vertical[r].displacement()[zs],
+                |r: usize| self.vertical[r].velocity()[zs],
+            );
+            let theta = (z(1) - z(0)) / g;
+            let theta_rate = (zd(1) - zd(0)) / g;
+            let node = ll.node(s * self.elements_per_bay);
+            let mut moment = 0.0;
+            for rail in 0..2 {
+                let phi = node + 3 * rail + 2;
+                self.lateral_load[phi] += k * theta + c * theta_rate;
+                moment += k * (lu[phi] - theta) + c * (lvel[phi] - theta_rate);
+            }
+            self.vertical_load[0][zs] -= moment / g;
+            self.vertical_load[1][zs] += moment / g;
+        }
+    }
+
+    /// One step under the wheel loads (held through the step).
+    pub fn step(&mut self, loads: &[RailLoad]) {
+        self.assemble_loads(loads);
+        for (s, f) in self.vertical.iter_mut().zip(&self.vertical_load) {
+            s.step(f);
+        }
+        self.lateral.step(&self.lateral_load);
+    }
+
+    /// Static equilibrium under `loads` (the roll coupling iterated to its fixed point).
+    /// Allocates: for initialisation and tests.
+    pub fn set_static(&mut self, loads: &[RailLoad]) {
+        for s in self.vertical.iter_mut() {
+            s.reset();
+        }
+        self.lateral.reset();
+        for _ in 0..8 {
+            self.assemble_loads(loads);
+            for (s, f) in self.vertical.iter_mut().zip(&self.vertical_load) {
+                s.set_static(f);
+            }
+            self.lateral.set_static(&self.lateral_load);
+        }
+    }
+
+    /// When `front` (ground position) has come within `margin` of the window's end, moves the
+    /// window forward by whole bays so that its first sleeper sits at or just behind
+    /// `rear − margin`. Returns the number of bays moved.
+    pub fn follow(&mut self, rear: f64, front: f64, margin: f64) -> usize {
+        if front <= self.origin + self.length() - margin {
+            return 0;
+        }
+        let a = self.params.sleeper.spacing;
+        let by = ((rear - margin - self.origin) / a).floor().max(1.0) as usize;
+        self.shift(by);
+        by
+    }
+
+    /// Moves the window `by` bays forward: the state shifts back by `by` bays, the new bays at
+    /// the front are at rest.
+    pub fn shift(&mut self, by: usize) {
+        let (sv, sl) = (self.vertical_layout.stride(), self.lateral_layout.stride());
+        for s in self.vertical.iter_mut() {
+            s.shift(by * sv);
+        }
+        self.lateral.shift(by * sl);
+        self.origin += by as f64 * self.params.sleeper.spacing;
+    }
+
+    /// Puts the window's first sleeper at ground position `origin` (the state is kept).
+    pub fn set_origin(&mut self, origin: f64) {
+        self.origin = origin;
+    }
+
+    /// Length of the flat state: the origin, then [u, v, a] of each system.
+    pub fn state_len(&self) -> usize {
+        1 + 3 * (2 * self.vertical[0].dofs() + self.lateral.dofs())
+    }
+
+    pub fn write_state(&self, out: &mut [f64]) {
+        out[0] = self.origin;
+        let nv = 3 * self.vertical[0].dofs();
+        self.vertical[0].write_state(&mut out[1..1 + nv]);
+        self.vertical[1].write_state(&mut out[1 + nv..1 + 2 * nv]);
+        self.lateral.write_state(&mut out[1 + 2 * nv..]);
+    }
+
+    pub fn read_state(&mut self, state: &[f64]) {
+        self.origin = state[0];
+        let nv = 3 * self.vertical[0].dofs();
+        self.vertical[0].read_state(&state[1..1 + nv]);
+        self.vertical[1].read_state(&state[1 + nv..1 + 2 * nv]);
+        self.lateral.read_state(&state[1 + 2 * nv..]);
+    }
+
+    /// Kinetic and strain energy of the three systems [J] (the roll coupling's explicit part
+    /// not included).
+    pub fn energy(&self) -> f64 {
+        self.vertical.iter().map(|s| s.energy()).sum::<f64>() + self.lateral.energy()
+    }
+
+    /// The vertical system of one rail (for tests: matrices and eigen analyses).
+    pub fn vertical_system(&self, rail: usize) -> &LinearStructure {
+        &self.vertical[rail]
+    }
+
+    /// The lateral system of both rails.
+    pub fn lateral_system(&self) -> &LinearStructure {
+        &self.lateral
+    }
+
+    /// First dof of rail node g in the vertical system (w, then w′).
+    pub fn vertical_node(&self, g: usize) -> usize {
+        self.vertical_layout.node(g)
+    }
+}
