@@ -366,8 +366,11 @@ mod tests {
     fn trapezoidal_rule_conserves_the_energy_of_an_undamped_chain() {
         let mut s = chain().build(0.05);
         s.set_static(&[10.0, -4.0]);
-        let e0 = s.energy();
+        // Released from the static shape: from the first step on the acceleration satisfies
+        // the equation of motion (set_static leaves it at the loaded equilibrium's zero).
         let zero = [0.0; 2];
+        s.step(&zero);
+        let e0 = s.energy();
         for _ in 0..1000 {
             s.step(&zero);
         }
