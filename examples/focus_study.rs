@@ -9,6 +9,7 @@
 mod common;
 
 use common::*;
+use heavy_haul_train::vehicle::focus::{WHEELSET_OUTPUTS, WHEEL_OUTPUTS};
 
 fn run(name: &str, before: f64, after: f64, wave: f64, until: f64) {
     let mut m = default_model_3d();
@@ -36,11 +37,12 @@ fn run(name: &str, before: f64, after: f64, wave: f64, until: f64) {
         let mut at = 0;
         for (k, slot) in focus.slots.iter().enumerate() {
             for _ in 0..slot.wheelsets {
-                let w = &d.focus.wheel[at..at + 9];
-                qp[k] = qp[k].max(w[2]).max(w[6]);
-                dpp[k] = dpp[k].max(w[3]).max(w[7]);
-                h[k] = h[k].max(w[8].abs());
-                at += 9;
+                let w = &d.focus.wheel[at..at + WHEELSET_OUTPUTS];
+                let r = WHEEL_OUTPUTS;
+                qp[k] = qp[k].max(w[2]).max(w[r + 2]);
+                dpp[k] = dpp[k].max(w[3]).max(w[r + 3]);
+                h[k] = h[k].max(w[2 * r].abs());
+                at += WHEELSET_OUTPUTS;
             }
         }
     });

@@ -403,10 +403,11 @@ impl TrainConfig {
                     .iter()
                     .map(|v: &VehicleType| v.name.clone())
                     .collect();
-                let built = crate::vehicle::focus::FocusedTrain::build_shared(dir, section, &types)
-                    .map_err(|e| {
-                        err(format!("in '{}': {}", formation_path.display(), e.message))
-                    })?;
+                let lengths: Vec<f64> = vehicles.iter().map(|v: &VehicleType| v.length).collect();
+                let built = crate::vehicle::focus::FocusedTrain::build_shared(
+                    dir, section, &types, &lengths,
+                )
+                .map_err(|e| err(format!("in '{}': {}", formation_path.display(), e.message)))?;
                 Some(built)
             }
             None => None,

@@ -79,6 +79,9 @@ pub struct Parameters {
     pub focus_enabled: bool,
     /// Whether the track irregularities of the `[focus]` table enter the 3D models' contacts.
     pub irregularity_enabled: bool,
+    /// Whether the focused vehicles run on the elastic track of the `[focus]` table (else on
+    /// the rigid track).
+    pub track_elastic: bool,
 }
 
 impl Parameters {
@@ -116,6 +119,7 @@ impl Parameters {
             // returns elastically (a growing 1.1 Hz oscillation to the flange within 7 s at
             // 80 km/h with FRA class 6); `irregularity.enabled` switches them on for studies.
             irregularity_enabled: false,
+            track_elastic: config.focus.as_ref().is_some_and(|f| f.has_elastic_track()),
         }
     }
 }
@@ -291,7 +295,7 @@ impl Model {
         let mut data = data;
         if let Some(f) = &focus {
             data.focus = FocusData {
-                state: f.initial_flat(),
+                state: f.initial_flat(data.parameters.track_elastic),
                 wheel: vec![0.0; f.wheel_output_len()],
                 coupler: vec![0.0; focus::COUPLER_OUTPUTS * config.coupler_count()],
                 max_qp: 0.0,
@@ -352,6 +356,17 @@ impl Model {
         &mut self.data.parameters
     }
 
+    /// Switches the focused vehicles between the elastic and the rigid track (a parameter of
+    /// the set-up: the 3D state goes back to the static equilibrium on the chosen track).
+    pub fn set_track_elastic(&mut self, on: bool) {
+        self.data.parameters.track_elastic = on;
+        if let Some(f) = self.focus.as_mut() {
+            f.set_elastic_on(on);
+            self.data.focus.state = f.initial_flat(on);
+        }
+        self.refresh_focus_outputs();
+    }
+
     pub fn inputs(&self) -> &Inputs {
         &self.data.inputs
     }
@@ -384,9 +399,11 @@ impl Model {
             .brake_force
             .iter_mut()
             .for_each(|a| *a = 0.0);
-        if let Some(f) = &self.focus {
+        let elastic = self.data.parameters.track_elastic;
+        if let Some(f) = self.focus.as_mut() {
+            f.set_elastic_on(elastic);
             let d = &mut self.data.focus;
-            d.state = f.initial_flat();
+            d.state = f.initial_flat(elastic);
             d.wheel.iter_mut().for_each(|x| *x = 0.0);
             d.coupler.iter_mut().for_each(|x| *x = 0.0);
             d.max_qp = 0.0;
@@ -470,6 +487,7 @@ impl Model {
             f.read_flat(&self.data.focus.state);
             f.set_friction(self.data.parameters.wheel_rail_friction);
             f.set_irregularity_on(self.data.parameters.irregularity_enabled);
+            f.set_elastic_on(self.data.parameters.track_elastic);
         }
         let p = &self.data.parameters;
         let gradient = match p.profile_source {
@@ -649,6 +667,8 @@ impl Model {
     fn refresh_focus_outputs(&mut self) {
         if let Some(f) = self.focus.as_mut() {
             f.read_flat(&self.data.focus.state);
+            f.set_elastic_on(self.data.parameters.track_elastic);
+            f.refresh_elastic_rails(&self.data.train.displacement);
             for g in f.groups.iter_mut() {
                 // The state is a valid static or stepped state: the evaluation cannot leave
                 // the contact table; if it did, the outputs keep their last values.

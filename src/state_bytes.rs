@@ -16,7 +16,7 @@ use crate::train::TrainState;
 
 const MAGIC: &[u8; 8] = b"HHTSTATE";
 /// Version of the byte layout; bump it whenever `ModelData` or its order changes.
-pub const STATE_FORMAT_VERSION: u32 = 2;
+pub const STATE_FORMAT_VERSION: u32 = 3;
 const HEADER_LEN: usize = 8 + 4 + 8 + 8;
 
 #[derive(Debug, Clone, PartialEq)]
@@ -200,6 +200,7 @@ fn write_data(w: &mut Writer, d: &ModelData) {
     }
     w.u64(p.focus_enabled as u64);
     w.u64(p.irregularity_enabled as u64);
+    w.u64(p.track_elastic as u64);
     let i = &d.inputs;
     w.f64s(&i.bc_pressure);
     w.f64s(&i.gradient);
@@ -267,6 +268,11 @@ fn read_data(r: &mut Reader<'_>) -> Result<ModelData, StateError> {
                     "serialized state has irregularity.enabled = {k}"
                 )))
             }
+        },
+        track_elastic: match r.u64()? {
+            0 => false,
+            1 => true,
+            k => return Err(fail(format!("serialized state has track.elastic = {k}"))),
         },
     };
     let inputs = Inputs {

@@ -103,6 +103,7 @@ pub enum Accessor {
     WheelRailFriction,
     FocusEnabled,
     IrregularityEnabled,
+    TrackElastic,
     FocusVehicle(usize),
     // Inputs.
     BcPressure(usize),
@@ -125,7 +126,7 @@ pub enum Accessor {
     TrainMaxCompression,
     TrainMaxCompressionCoupler,
     TrainStopped,
-    /// Wheel output `value` (0..9, see `focus::WHEELSET_OUTPUTS`) at flat index `offset`.
+    /// Wheel output at its flat index (see `focus::WHEELSET_OUTPUTS`).
     FocusWheel(usize),
     /// Coupler swing output at flat index (4 per coupler).
     CouplerSwing(usize),
@@ -360,7 +361,7 @@ fn var_type_of(a: Accessor) -> VarType {
         | FocusVehicle(_)
         | TrainMaxQPAt(_)
         | TrainMaxDPPAt(_) => VarType::Integer,
-        TrainStopped | FocusEnabled | IrregularityEnabled => VarType::Boolean,
+        TrainStopped | FocusEnabled | IrregularityEnabled | TrackElastic => VarType::Boolean,
         _ => VarType::Real,
     }
 }
@@ -845,6 +846,10 @@ impl VariableTable {
                 model.parameters_mut().irregularity_enabled = value;
                 Ok(())
             }
+            Accessor::TrackElastic => {
+                model.set_track_elastic(value);
+                Ok(())
+            }
             _ => Err(VarError::NotSettable {
                 name: var.name.clone(),
             }),
@@ -859,7 +864,7 @@ fn push_focus_variables(
     model: &Model,
     focus: &crate::vehicle::focus::FocusedTrain,
 ) {
-    use crate::vehicle::focus::{BODY_OUTPUTS, COUPLER_OUTPUTS, WHEELSET_OUTPUTS};
+    use crate::vehicle::focus::{BODY_OUTPUTS, COUPLER_OUTPUTS, WHEELSET_OUTPUTS, WHEEL_OUTPUTS};
     use Accessor as A;
     use Causality::{Output, Parameter};
     use VarType::{Boolean, Integer, Real};
@@ -878,6 +883,20 @@ fn push_focus_variables(
         A::IrregularityEnabled,
         model,
     );
+    if focus.has_elastic_track() {
+        b.push(
+            "track.elastic".into(),
+            Boolean,
+            Parameter,
+            None,
+            None,
+            "Run the focused vehicles on the elastic track of the formation (rails, sleepers, \
+             ballast in a window that moves with them); false: the rigid track"
+                .into(),
+            A::TrackElastic,
+            model,
+        );
+    }
     b.push(
         "wheel_rail.friction".into(),
         Real,
@@ -898,8 +917,9 @@ fn push_focus_variables(
         for w in 0..slot.wheelsets {
             let ws = format!("{f}.wheelset[{}]", w + 1);
             for (side, side_name) in ["left", "right"].iter().enumerate() {
-                let base = offset + w * WHEELSET_OUTPUTS + 4 * side;
-                let rows: [(&str, Option<&'static str>, Option<&'static str>, &str); 4] = [
+                let base = offset + w * WHEELSET_OUTPUTS + WHEEL_OUTPUTS * side;
+                let rows: [(&str, Option<&'static str>, Option<&'static str>, &str);
+                    WHEEL_OUTPUTS] = [
                     (
                         "P",
                         Some("N"),
@@ -919,8 +939,28 @@ fn push_focus_variables(
                         None,
                         "wheel load reduction rate (P_static − P)/P_static",
                     ),
+                    (
+                        "rail_dy",
+                        Some("m"),
+                        Some("mm"),
+                        "lateral displacement of the rail head under the wheel, positive \
+                         outward (elastic track; 0 on the rigid track)",
+                    ),
+                    (
+                        "rail_dz",
+                        Some("m"),
+                        Some("mm"),
+                        "vertical displacement of the rail under the wheel, positive downward \
+                         (elastic track; 0 on the rigid track)",
+                    ),
                 ];
-                for (i, (name, unit, display, what)) in rows.iter().enumerate() {
+                // The rail displacements exist only where an elastic track is laid.
+                let shown = if focus.has_elastic_track() {
+                    WHEEL_OUTPUTS
+                } else {
+                    4
+                };
+                for (i, (name, unit, display, what)) in rows.iter().enumerate().take(shown) {
                     b.push(
                         format!("{ws}.{side_name}.{name}"),
                         Real,
@@ -939,7 +979,7 @@ fn push_focus_variables(
             }
             b.push(format!("{ws}.H"), Real, Output, Some("N"), Some("kN"),
                 format!("Vehicle {}, wheelset {}: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left", slot.vehicle + 1, w + 1),
-                A::FocusWheel(offset + w * WHEELSET_OUTPUTS + 8), model);
+                A::FocusWheel(offset + w * WHEELSET_OUTPUTS + 2 * WHEEL_OUTPUTS), model);
         }
         offset += slot.wheelsets * WHEELSET_OUTPUTS;
     }
@@ -1098,6 +1138,7 @@ fn get_real(model: &Model, accessor: Accessor) -> f64 {
         | TrainStopped
         | FocusEnabled
         | IrregularityEnabled
+        | TrackElastic
         | FocusVehicle(_)
         | TrainMaxQPAt(_)
         | TrainMaxDPPAt(_) => {
@@ -1126,6 +1167,7 @@ fn get_boolean(model: &Model, accessor: Accessor) -> bool {
         Accessor::TrainStopped => model.stopped(),
         Accessor::FocusEnabled => model.parameters().focus_enabled,
         Accessor::IrregularityEnabled => model.parameters().irregularity_enabled,
+        Accessor::TrackElastic => model.parameters().track_elastic,
         _ => unreachable!("not a Boolean accessor: {accessor:?}"),
     }
 }

@@ -4,6 +4,7 @@
 mod common;
 
 use common::*;
+use heavy_haul_train::vehicle::focus::{WHEELSET_OUTPUTS, WHEEL_OUTPUTS};
 
 /// What the run recorded for the couplers and wheels of interest.
 struct Peaks {
@@ -40,9 +41,12 @@ fn run_level_slow_wave(until: f64) -> Peaks {
         loco_body_ay: 0.0,
     };
     let f = m.focus().unwrap().clone();
-    // Flat wheel outputs: focus order 107, 106, 108, 169; 9 values per wheelset.
-    let loco_values = f.slots[0].wheelsets * 9;
-    let wagon_values = 4 * 9;
+    // Flat wheel outputs: focus order 107, 106, 108, 169; N values per wheelset, the right
+    // wheel's from WHEEL_OUTPUTS on, H last.
+    const N: usize = WHEELSET_OUTPUTS;
+    const R: usize = WHEEL_OUTPUTS;
+    let loco_values = f.slots[0].wheelsets * N;
+    let wagon_values = 4 * N;
     let far_start = loco_values + 2 * wagon_values;
     run_emergency(&mut m, &brake, 0.01, until, |m| {
         let d = m.data();
@@ -58,14 +62,14 @@ fn run_level_slow_wave(until: f64) -> Peaks {
         p.loco_body_ay = p.loco_body_ay.max(d.focus.body[0].abs());
         let w = &d.focus.wheel;
         for ws in 0..f.slots[0].wheelsets {
-            let b = 9 * ws;
-            p.loco_qp = p.loco_qp.max(w[b + 2].abs()).max(w[b + 6].abs());
-            p.loco_h = p.loco_h.max(w[b + 8].abs());
+            let b = N * ws;
+            p.loco_qp = p.loco_qp.max(w[b + 2].abs()).max(w[b + R + 2].abs());
+            p.loco_h = p.loco_h.max(w[b + N - 1].abs());
         }
         for ws in 0..4 {
-            let b = far_start + 9 * ws;
-            p.far_qp = p.far_qp.max(w[b + 2].abs()).max(w[b + 6].abs());
-            p.far_h = p.far_h.max(w[b + 8].abs());
+            let b = far_start + N * ws;
+            p.far_qp = p.far_qp.max(w[b + 2].abs()).max(w[b + R + 2].abs());
+            p.far_h = p.far_h.max(w[b + N - 1].abs());
         }
     });
     p.max_qp_at = m.data().focus.max_qp_at;
@@ -130,9 +134,12 @@ fn static_wheel_loads_of_the_focused_vehicles_sum_to_their_weights() {
     for slot in &f.slots {
         let mass = m.config().vehicles[slot.vehicle].mass;
         let loads: Vec<f64> = (0..slot.wheelsets)
-            .flat_map(|ws| [w[at + 9 * ws], w[at + 9 * ws + 4]])
+            .flat_map(|ws| {
+                let b = at + WHEELSET_OUTPUTS * ws;
+                [w[b], w[b + WHEEL_OUTPUTS]]
+            })
             .collect();
-        at += 9 * slot.wheelsets;
+        at += WHEELSET_OUTPUTS * slot.wheelsets;
         let total: f64 = loads.iter().sum();
         assert!(
             (total / (mass * g) - 1.0).abs() < 1e-6,

@@ -249,6 +249,19 @@ impl LinearStructure {
         self.a.iter_mut().for_each(|x| *x = 0.0);
     }
 
+    /// The end-of-step displacement response of the load combination `shape` (dof, weight) to
+    /// a unit force of that combination held through one step: (h²/4) bᵀ S⁻¹ b [m/N]. Solves
+    /// with S once (allocates): for tables, not for the time loop.
+    pub fn step_compliance(&self, shape: &[(usize, f64)]) -> f64 {
+        let mut b = vec![0.0; self.n];
+        for &(d, w) in shape {
+            b[d] += w;
+        }
+        let rhs = b.clone();
+        banded_solve(&self.factor, self.n, self.hbw, &mut b);
+        0.25 * self.h * self.h * rhs.iter().zip(&b).map(|(r, x)| r * x).sum::<f64>()
+    }
+
     /// Moves the state `by` degrees of freedom towards the start (u_i ← u_{i+by}) and puts the
     /// freed end at rest: the window's move along a periodic structure.
     pub fn shift(&mut self, by: usize) {

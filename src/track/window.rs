@@ -392,6 +392,22 @@ impl TrackWindow {
         }
     }
 
+    /// The vertical rail's compliance within one step at ground position x [m/N]: how far the
+    /// rail moves down by the step's end under a further unit force held at x through the step
+    /// ([`LinearStructure::step_compliance`]). Allocates: for tables.
+    pub fn step_compliance(&self, x: f64) -> f64 {
+        let Some((g, xi)) = self.locate(x) else {
+            return 0.0;
+        };
+        let n = hermite(xi, self.element_length);
+        let (v1, v2) = (
+            self.vertical_layout.node(g),
+            self.vertical_layout.node(g + 1),
+        );
+        let shape = [(v1, n[0]), (v1 + 1, n[1]), (v2, n[2]), (v2 + 1, n[3])];
+        self.vertical[0].step_compliance(&shape)
+    }
+
     /// Vertical displacement (down) of sleeper s's half under `rail` [m].
     pub fn sleeper_vertical(&self, rail: usize, s: usize) -> f64 {
         self.vertical[rail].displacement()[self.vertical_layout.support(s)]

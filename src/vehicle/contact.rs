@@ -1196,6 +1196,10 @@ pub struct RailMotion {
     pub displacement: [f64; 2],
     /// Rail velocity under each wheel [m/s], downward.
     pub velocity: [f64; 2],
+    /// The rail's vertical compliance under each wheel within the step [m/N]: the rail moves
+    /// down by a further compliance × P under the wheel's own force P (an elastic track's
+    /// implicit step; zero on rigid rails).
+    pub compliance: [f64; 2],
 }
 
 impl WheelRailContact {
@@ -1216,11 +1220,17 @@ impl WheelRailContact {
         let mut state = self.contact_state(pose, rates)?;
         for (i, w) in state.wheels.iter_mut().enumerate() {
             let (drop, drop_rate) = (rails.displacement[i], rails.velocity[i]);
-            if drop == 0.0 && drop_rate == 0.0 {
+            let compliance = rails.compliance[i];
+            if drop == 0.0 && drop_rate == 0.0 && compliance == 0.0 {
                 continue;
             }
             w.approach -= drop * w.normal[2];
-            w.normal_force = self.params.hertz.force(w.approach);
+            // The vertical compliance along the normal, for the normal force along it.
+            let normal_compliance = compliance * w.normal[2] * w.normal[2];
+            w.normal_force = self
+                .params
+                .hertz
+                .force_in_series(w.approach, normal_compliance);
             let size = w.normal_force.cbrt();
             w.semi_axes = [w.geometry.patch.a1 * size, w.geometry.patch.b1 * size];
             w.slip[1] += drop_rate * w.tangent[2];

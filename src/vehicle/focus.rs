@@ -15,6 +15,27 @@
 //! lateral projections of coupler forces, cos θ − 1 ≈ θ²/2 < 0.2 % at the 3.5° stop) are
 //! second order and not fed back.
 //!
+//! # Coupling to the elastic track
+//!
+//! With an elastic track (`track` in the `[focus]` table, FMU parameter `track.elastic`) each
+//! group runs on its own [`TrackWindow`], which follows it by whole sleeper bays. Per fine
+//! step: the rails' vertical displacement under every wheel (at the step's middle) enters the
+//! normal contact, the Hertz spring in series with the rail's compliance within the step; the
+//! group takes its RK4 step; the window takes one Newmark step under the step means of the
+//! wheel forces (vertical and lateral, at the step's middle), so the rails receive the impulse
+//! the wheels received. The start is the static equilibrium of the group on its deflected
+//! window (consistent to 10⁻⁵ of the wheel loads: tests/focused_elastic.rs).
+//!
+//! **Not yet usable in time**: this staggered coupling diverges within 0.2 s (also at
+//! standstill). The rail's effective mass at the contact over one step (≈ 10 kg) against the
+//! Hertz stiffness (≈ 2×10⁹ N/m) puts the contact mode at ω h ≈ 1.3, where the rail's motion
+//! carried over from the last step's force feeds back with a gain near one. The default
+//! formation therefore lays no track. The way on (issue 4): the exact free motion of the rail
+//! (a trial step) with the compliance, or the contact condensed into the implicit step.
+//! Left out on purpose even then: the rail velocities in the creepages (the creep damper
+//! f₂₂/V against that small mass: loop gain ≈ 4 at 10 m/s) and the rails' lateral
+//! displacement in the contact geometry; the rails are loaded laterally and report rail_dy.
+//!
 //! # Groups
 //!
 //! Consecutive focused vehicles form a group: one system, in which the couplers between them
@@ -34,7 +55,9 @@ use super::multibody::{Coupler, FrameInputs, Multibody, MultibodyState};
 use super::params::{CouplerParams3d, LocomotiveSection, WagonK6};
 use crate::config::ConfigError;
 use crate::coupler::swing::DraftKey;
-use crate::track::{IrregularityParams, TrackIrregularity};
+use crate::track::{
+    IrregularityParams, RailLoad, RailPoint, TrackIrregularity, TrackParams, TrackWindow,
+};
 use crate::wheel_rail::Result as ContactResult;
 
 /// The `[focus]` table of a formation file.
@@ -58,6 +81,10 @@ pub struct FocusSection {
     /// track.
     #[serde(default)]
     pub irregularity: Option<String>,
+    /// Elastic track file in `resources/track/` (without extension) laid under each group of
+    /// focused vehicles in a moving window; none: the rigid track only.
+    #[serde(default)]
+    pub track: Option<String>,
 }
 
 /// Where a focused vehicle sits in its group.
@@ -95,6 +122,47 @@ pub struct FocusGroup {
     initial: MultibodyState,
     /// Longitudinal position of each wheelset relative to its vehicle's centre [m].
     wheelset_offset: Vec<f64>,
+    /// The elastic track under the group (None when the formation names no track).
+    track: Option<GroupTrack>,
+}
+
+/// The elastic track window of one group and what couples it to the wheelsets.
+///
+/// Positions along it are ground positions measured from the group's first vehicle's centre at
+/// t = 0: a wheelset is at `travelled + centre[vehicle] + wheelset_offset`.
+#[derive(Debug, Clone)]
+struct GroupTrack {
+    window: TrackWindow,
+    /// The window's static state under the static wheel loads, flattened.
+    initial: Vec<f64>,
+    /// The group's static state on that deflected track.
+    initial_bodies: MultibodyState,
+    /// Track kept ahead of the leading and behind the trailing wheel [m].
+    margin: f64,
+    /// Each local vehicle's centre at t = 0, relative to the first's [m].
+    centre: Vec<f64>,
+    /// Work: two loads (left, right) per wheelset.
+    loads: Vec<RailLoad>,
+    /// Rail motion under each wheelset's [left, right] wheel at the last evaluation.
+    points: Vec<[RailPoint; 2]>,
+    /// The vertical rail's step compliance (m/N) at [`COMPLIANCE_SAMPLES`] equally spaced
+    /// points of one sleeper bay (the structure is periodic away from the window's ends).
+    compliance: Vec<f64>,
+}
+
+/// Samples per sleeper bay of the rail's step compliance.
+const COMPLIANCE_SAMPLES: usize = 24;
+
+impl GroupTrack {
+    /// The rail's step compliance at ground position x, interpolated in the bay's table.
+    fn compliance_at(&self, x: f64) -> f64 {
+        let a = self.window.params().sleeper.spacing;
+        let u = ((x - self.window.origin()) / a).rem_euclid(1.0) * COMPLIANCE_SAMPLES as f64;
+        let i = (u.floor() as usize).min(COMPLIANCE_SAMPLES - 1);
+        let t = u - i as f64;
+        let next = self.compliance[(i + 1) % COMPLIANCE_SAMPLES];
+        (1.0 - t) * self.compliance[i] + t * next
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -129,6 +197,8 @@ pub struct FocusedTrain {
     pub irregularity: Arc<TrackIrregularity>,
     /// Whether the irregularities enter the contact.
     pub irregularity_on: bool,
+    /// Whether the groups run on their elastic track windows (else on the rigid track).
+    pub elastic_on: bool,
 }
 
 /// Length of the generated irregularity realisation [m] (it repeats beyond): longer than the
@@ -156,17 +226,18 @@ impl FocusedTrain {
         resources: &Path,
         section: &FocusSection,
         types: &[String],
+        lengths: &[f64],
     ) -> Result<Arc<FocusedTrain>, ConfigError> {
         use std::sync::Mutex;
         static CACHE: Mutex<Vec<(u64, Arc<FocusedTrain>)>> = Mutex::new(Vec::new());
-        let key = Self::content_key(resources, section, types);
+        let key = Self::content_key(resources, section, types, lengths);
         if let Some(k) = key {
             let cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
             if let Some((_, f)) = cache.iter().find(|(kk, _)| *kk == k) {
                 return Ok(f.clone());
             }
         }
-        let built = Arc::new(Self::build(resources, section, types)?);
+        let built = Arc::new(Self::build(resources, section, types, lengths)?);
         if let Some(k) = key {
             let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
             if cache.len() >= 8 {
@@ -179,8 +250,13 @@ impl FocusedTrain {
 
     /// Hash of everything [`build`](Self::build) reads; None if a file cannot be read (the
     /// build then reports it).
-    fn content_key(resources: &Path, section: &FocusSection, types: &[String]) -> Option<u64> {
-        let mut text = format!("{section:?}|{types:?}|{}", resources.display());
+    fn content_key(
+        resources: &Path,
+        section: &FocusSection,
+        types: &[String],
+        lengths: &[f64],
+    ) -> Option<u64> {
+        let mut text = format!("{section:?}|{types:?}|{lengths:?}|{}", resources.display());
         let dir = resources.join("vehicles_3d");
         let mut files = vec![
             dir.join(format!("{}.toml", section.wagon_model)),
@@ -194,6 +270,9 @@ impl FocusedTrain {
         for wheel in [&wagon.wheel.profile, &loco.wheel.profile] {
             files.push(resources.join(format!("profiles/{wheel}.csv")));
         }
+        if let Some(track) = &section.track {
+            files.push(resources.join(format!("track/{track}.toml")));
+        }
         for f in files {
             text.push_str(&std::fs::read_to_string(f).ok()?);
         }
@@ -206,6 +285,7 @@ impl FocusedTrain {
         resources: &Path,
         section: &FocusSection,
         types: &[String],
+        lengths: &[f64],
     ) -> Result<FocusedTrain, ConfigError> {
         let dir = resources.join("vehicles_3d");
         let wagon = WagonK6::load(&dir.join(format!("{}.toml", section.wagon_model)))?;
@@ -344,6 +424,21 @@ impl FocusedTrain {
             None => TrackIrregularity::none(),
         };
         let irregularity_on = irregularity.is_enabled();
+        if let Some(name) = &section.track {
+            let params = TrackParams::load(&resources.join("track").join(format!("{name}.toml")))?;
+            check_window(&params)?;
+            for g in groups.iter_mut() {
+                let centre = vehicle_centres(&g.vehicles, lengths);
+                let track = GroupTrack::lay(g, &params, centre, section.step).map_err(|e| {
+                    err(format!(
+                        "[focus]: static equilibrium of vehicles {:?} on the elastic track: {e}",
+                        g.vehicles.iter().map(|v| v + 1).collect::<Vec<_>>()
+                    ))
+                })?;
+                g.track = Some(track);
+            }
+        }
+        let elastic_on = section.track.is_some();
         Ok(FocusedTrain {
             groups,
             slots: order,
@@ -351,6 +446,7 @@ impl FocusedTrain {
             friction: section.friction,
             irregularity: Arc::new(irregularity),
             irregularity_on,
+            elastic_on,
         })
     }
 
@@ -473,6 +569,7 @@ impl FocusGroup {
             initial,
             wheelset_offset,
             car_bodies,
+            track: None,
         })
     }
 
@@ -485,6 +582,7 @@ impl FocusGroup {
         drive: &[VehicleDrive],
         coupler_force: &[f64],
         irregularity: Option<&TrackIrregularity>,
+        elastic: bool,
     ) -> ContactResult<()> {
         for (local, &v) in self.vehicles.iter().enumerate() {
             self.system.frames[local] = drive[v].frame;
@@ -509,18 +607,111 @@ impl FocusGroup {
         }
         let steps = (dt / fine).ceil().max(1.0) as usize;
         let h = dt / steps as f64;
+        let elastic = elastic && self.track.is_some();
         for s in 0..steps {
+            // Each wheelset's place on the track at the middle of the fine step.
+            let back = dt - (s as f64 + 0.5) * h;
             if let Some(track) = irregularity {
-                // Each wheelset's place on the track at the middle of the fine step.
-                let back = dt - (s as f64 + 0.5) * h;
                 self.set_irregularity(track, drive, back);
             }
+            if elastic {
+                self.apply_track(drive, back, 0.5 * h, irregularity.is_some(), true);
+            }
             self.system.step(h)?;
+            if elastic {
+                self.load_track();
+            }
         }
         if let Some(track) = irregularity {
             self.set_irregularity(track, drive, 0.0);
         }
+        if elastic {
+            self.apply_track(drive, 0.0, 0.0, irregularity.is_some(), true);
+        }
         self.system.update_outputs()
+    }
+
+    /// Ground position (from the first vehicle's centre at t = 0) of wheelset w, `back`
+    /// seconds before the end of the coarse step.
+    fn wheelset_position(
+        &self,
+        track: &GroupTrack,
+        drive: &[VehicleDrive],
+        w: usize,
+        back: f64,
+    ) -> f64 {
+        let local = self.wheelset_vehicle[w];
+        let d = &drive[self.vehicles[local]];
+        d.travelled - d.frame.speed * back + track.centre[local] + self.wheelset_offset[w]
+    }
+
+    /// Moves the window with the wheelsets and puts the rails' vertical motion under every
+    /// wheel into the contacts, `back` seconds before the end of the coarse step, extrapolated
+    /// `ahead` seconds with the rail velocity (to the fine step's middle); the displacement
+    /// (down) adds to the irregularity's. With `add` false the rails carry the elastic track's
+    /// motion alone; with `follow` false the window stays where it is (a pure read of the
+    /// state).
+    fn apply_track(
+        &mut self,
+        drive: &[VehicleDrive],
+        back: f64,
+        ahead: f64,
+        add: bool,
+        follow: bool,
+    ) {
+        let mut track = self.track.take().expect("apply_track needs the track");
+        let (mut rear, mut front) = (f64::INFINITY, f64::NEG_INFINITY);
+        for w in 0..self.wheelset_offset.len() {
+            let x = self.wheelset_position(&track, drive, w, back);
+            rear = rear.min(x);
+            front = front.max(x);
+            track.loads[2 * w].x = x;
+            track.loads[2 * w + 1].x = x;
+        }
+        if follow {
+            track.window.follow(rear, front, track.margin);
+        }
+        for w in 0..self.wheelset_offset.len() {
+            let x = track.loads[2 * w].x;
+            let points = [track.window.rail_point(0, x), track.window.rail_point(1, x)];
+            track.points[w] = points;
+            let rails = &mut self.system.rails[w];
+            if !add {
+                *rails = Default::default();
+                self.system.track_shift[w] = [0.0; 2];
+            }
+            // The rails' vertical displacement enters the normal contact; their velocities only
+            // extrapolate it to the fine step's middle. What is left out, and why (module
+            // documentation, "Coupling to the elastic track"): the rail velocities in the
+            // creepages and the rails' lateral displacement in the contact geometry.
+            // The wheel sees the rail's free motion to the step's end plus its immediate
+            // response to the wheel's own force (the Hertz spring in series with the rail's
+            // step compliance): the coupling is implicit in the vertical direction. The free
+            // motion is the extrapolated one less the response to the last step's force, which
+            // the extrapolation carries (so a static state sees exactly its deflection).
+            let c = track.compliance_at(x);
+            for (i, p) in points.iter().enumerate() {
+                let last = track.loads[2 * w + i].vertical;
+                rails.displacement[i] += p.vertical + ahead * p.vertical_rate - c * last;
+                rails.compliance[i] = c;
+            }
+        }
+        self.track = Some(track);
+    }
+
+    /// One step of the window under the wheelsets' step-mean forces, at the positions of the
+    /// last [`apply_track`](Self::apply_track) (the fine step's middle). Q is outward: on the
+    /// left rail towards −y of the track frame, on the right towards +y.
+    fn load_track(&mut self) {
+        let track = self.track.as_mut().expect("load_track needs the track");
+        for (w, l) in self.system.rail_loads().iter().enumerate() {
+            let [p_left, q_left, p_right, q_right] = *l;
+            track.loads[2 * w].vertical = p_left;
+            track.loads[2 * w].lateral = -q_left;
+            track.loads[2 * w + 1].vertical = p_right;
+            track.loads[2 * w + 1].lateral = q_right;
+        }
+        track.window.step(&track.loads);
     }
 
     /// The rails' vertical offsets and the track centre line's lateral offset under every
@@ -563,6 +754,130 @@ impl FocusGroup {
     }
 }
 
+/// Each vehicle's centre at t = 0 relative to the first's [m]: consecutive centres are half of
+/// each one's length over couplers apart (the longitudinal model's spacing at rest).
+fn vehicle_centres(vehicles: &[usize], lengths: &[f64]) -> Vec<f64> {
+    let mut centre = vec![0.0; vehicles.len()];
+    for k in 1..vehicles.len() {
+        centre[k] = centre[k - 1] - 0.5 * (lengths[vehicles[k - 1]] + lengths[vehicles[k]]);
+    }
+    centre
+}
+
+/// The moving window's numerical data must make sense.
+fn check_window(p: &TrackParams) -> Result<(), ConfigError> {
+    let w = &p.moving_window;
+    if !(w.margin.is_finite() && w.margin >= 2.0 * p.sleeper.spacing) {
+        return Err(err(format!(
+            "track '{}': [moving_window] field 'margin' must be at least two sleeper spacings \
+             ({} m), got {}",
+            p.name,
+            2.0 * p.sleeper.spacing,
+            w.margin
+        )));
+    }
+    if !(1..=8).contains(&w.elements_per_bay) {
+        return Err(err(format!(
+            "track '{}': [moving_window] field 'elements_per_bay' must be 1 to 8, got {}",
+            p.name, w.elements_per_bay
+        )));
+    }
+    Ok(())
+}
+
+/// Sleeper bays the window holds beyond the group and its two margins: it moves (a shift of
+/// the state) each time the group has run this far, every ≈ 0.14 s at 22 m/s.
+const WINDOW_SPARE_BAYS: usize = 5;
+
+impl GroupTrack {
+    /// The window under `group` in static equilibrium with it: the window laid under the
+    /// wheelsets with `margin` behind and ahead, loaded by the wheels' static forces; the group
+    /// settled on the deflected rails; the two iterated to their fixed point (the wheel loads
+    /// change by the rails' differential deflection, ≈ 10⁻³ of the load).
+    fn lay(
+        group: &mut FocusGroup,
+        params: &TrackParams,
+        centre: Vec<f64>,
+        step: f64,
+    ) -> ContactResult<GroupTrack> {
+        let nw = group.wheelset_offset.len();
+        let positions: Vec<f64> = (0..nw)
+            .map(|w| centre[group.wheelset_vehicle[w]] + group.wheelset_offset[w])
+            .collect();
+        let rear = positions.iter().copied().fold(f64::INFINITY, f64::min);
+        let front = positions.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let (a, margin) = (params.sleeper.spacing, params.moving_window.margin);
+        let bays = ((front - rear + 2.0 * margin) / a).ceil() as usize + WINDOW_SPARE_BAYS;
+        let window = TrackWindow::new(
+            params,
+            bays,
+            params.moving_window.elements_per_bay,
+            rear - margin,
+            step,
+        );
+        let mut track = GroupTrack {
+            window,
+            initial: Vec::new(),
+            initial_bodies: group.initial.clone(),
+            margin,
+            centre,
+            loads: positions
+                .iter()
+                .flat_map(|&x| {
+                    [0, 1].map(|rail| RailLoad {
+                        x,
+                        rail,
+                        ..RailLoad::default()
+                    })
+                })
+                .collect(),
+            points: vec![[RailPoint::default(); 2]; nw],
+            compliance: Vec::new(),
+        };
+        // An interior bay of the window, away from its pinned ends.
+        let bay = (track.window.bays() / 2) as f64;
+        track.compliance = (0..COMPLIANCE_SAMPLES)
+            .map(|k| {
+                let x = rear - margin + (bay + k as f64 / COMPLIANCE_SAMPLES as f64) * a;
+                track.window.step_compliance(x)
+            })
+            .collect();
+        for _ in 0..3 {
+            group.system.update_outputs()?;
+            for (w, f) in group.system.wheel_forces().iter().enumerate() {
+                let [left, right] = &f.wheels;
+                track.loads[2 * w].vertical = left.vertical;
+                track.loads[2 * w].lateral = -left.lateral;
+                track.loads[2 * w + 1].vertical = right.vertical;
+                track.loads[2 * w + 1].lateral = right.lateral;
+            }
+            track.window.set_static(&track.loads);
+            for (w, &x) in positions.iter().enumerate() {
+                let points = [track.window.rail_point(0, x), track.window.rail_point(1, x)];
+                track.points[w] = points;
+                let c = track.compliance_at(x);
+                let rails = &mut group.system.rails[w];
+                for (i, p) in points.iter().enumerate() {
+                    rails.displacement[i] = p.vertical - c * track.loads[2 * w + i].vertical;
+                    rails.compliance[i] = c;
+                }
+                rails.velocity = [0.0; 2];
+            }
+            let guess = group.system.state().clone();
+            group.system.settle(guess)?;
+        }
+        track.initial_bodies = group.system.state().clone();
+        track.initial = vec![0.0; track.window.state_len()];
+        track.window.write_state(&mut track.initial);
+        // Back on the rigid track until the model switches the elastic one on.
+        for r in group.system.rails.iter_mut() {
+            *r = Default::default();
+        }
+        group.system.state_mut().clone_from(&group.initial);
+        Ok(track)
+    }
+}
+
 /// The run-in factor at distance `s` travelled and its derivative d/ds: 0 before the start,
 /// a smoothstep 3u² − 2u³ over [`IRREGULARITY_RUN_IN`], 1 beyond.
 fn run_in(s: f64) -> (f64, f64) {
@@ -587,9 +902,12 @@ fn vertical(params: &CouplerParams3d) -> crate::coupler::swing::VerticalCoupling
     }
 }
 
-/// Values per wheelset in the flattened wheel outputs: P, Q, Q/P, ΔP/P̄ of the left wheel, the
-/// same of the right wheel, and H.
-pub const WHEELSET_OUTPUTS: usize = 9;
+/// Values per wheel in the flattened wheel outputs: P, Q, Q/P, ΔP/P̄, and the rail's lateral
+/// (outward) and vertical (downward) displacement under the wheel.
+pub const WHEEL_OUTPUTS: usize = 6;
+/// Values per wheelset in the flattened wheel outputs: the left wheel's, the right wheel's,
+/// and H.
+pub const WHEELSET_OUTPUTS: usize = 2 * WHEEL_OUTPUTS + 1;
 /// Values per car body in the flattened body outputs: lateral and vertical acceleration.
 pub const BODY_OUTPUTS: usize = 2;
 
@@ -608,11 +926,12 @@ pub struct WheelPeaks {
 pub const COUPLER_OUTPUTS: usize = 4;
 
 impl FocusedTrain {
-    /// Length of the flattened state (coordinates and rates of every body).
+    /// Length of the flattened state: per group the coordinates and rates of every body, then
+    /// its track window's state (when it has one).
     pub fn state_len(&self) -> usize {
         self.groups
             .iter()
-            .map(|g| 12 * g.system.bodies().len())
+            .map(|g| 12 * g.system.bodies().len() + g.track.as_ref().map_or(0, |t| t.initial.len()))
             .sum()
     }
 
@@ -624,12 +943,20 @@ impl FocusedTrain {
             .sum()
     }
 
-    /// The initial (static) state, flattened.
-    pub fn initial_flat(&self) -> Vec<f64> {
+    /// The initial (static) state, flattened: on the rigid track, or with `elastic` on the
+    /// elastic track in its static deflection.
+    pub fn initial_flat(&self, elastic: bool) -> Vec<f64> {
         let mut out = Vec::with_capacity(self.state_len());
         for g in &self.groups {
-            for c in g.initial.q.iter().chain(&g.initial.v) {
+            let bodies = match &g.track {
+                Some(t) if elastic => &t.initial_bodies,
+                _ => &g.initial,
+            };
+            for c in bodies.q.iter().chain(&bodies.v) {
                 out.extend_from_slice(c);
+            }
+            if let Some(t) = &g.track {
+                out.extend_from_slice(&t.initial);
             }
         }
         out
@@ -639,13 +966,16 @@ impl FocusedTrain {
     pub fn read_flat(&mut self, flat: &[f64]) {
         let mut k = 0;
         for g in self.groups.iter_mut() {
-            let n = g.system.bodies().len();
             let s = g.system.state_mut();
             for c in s.q.iter_mut().chain(s.v.iter_mut()) {
                 c.copy_from_slice(&flat[k..k + 6]);
                 k += 6;
             }
-            debug_assert_eq!(s.q.len(), n);
+            if let Some(t) = g.track.as_mut() {
+                let n = t.initial.len();
+                t.window.read_state(&flat[k..k + n]);
+                k += n;
+            }
         }
     }
 
@@ -658,7 +988,53 @@ impl FocusedTrain {
                 flat[k..k + 6].copy_from_slice(c);
                 k += 6;
             }
+            if let Some(t) = &g.track {
+                let n = t.initial.len();
+                t.window.write_state(&mut flat[k..k + n]);
+                k += n;
+            }
         }
+    }
+
+    /// Switches the elastic track on or off (off without a track file). Off, the rails under
+    /// the wheels are the rigid track's (plus irregularities).
+    pub fn set_elastic_on(&mut self, on: bool) {
+        let on = on && self.groups.iter().any(|g| g.track.is_some());
+        if on != self.elastic_on {
+            self.elastic_on = on;
+            for g in self.groups.iter_mut() {
+                for r in g.system.rails.iter_mut() {
+                    *r = Default::default();
+                }
+                for s in g.system.track_shift.iter_mut() {
+                    *s = [0.0; 2];
+                }
+            }
+        }
+    }
+
+    /// Puts the elastic track's current rail motion under every wheel (for the outputs of a
+    /// state just read): the wheelsets at the distances `travelled` (per train vehicle) their
+    /// vehicles have run. Irregularities are not re-applied here.
+    pub fn refresh_elastic_rails(&mut self, travelled: &[f64]) {
+        if !self.elastic_on {
+            return;
+        }
+        let drive: Vec<VehicleDrive> = travelled
+            .iter()
+            .map(|&t| VehicleDrive {
+                travelled: t,
+                ..VehicleDrive::default()
+            })
+            .collect();
+        for g in self.groups.iter_mut().filter(|g| g.track.is_some()) {
+            g.apply_track(&drive, 0.0, 0.0, false, false);
+        }
+    }
+
+    /// Whether any group has an elastic track window.
+    pub fn has_elastic_track(&self) -> bool {
+        self.groups.iter().any(|g| g.track.is_some())
     }
 
     /// Switches the track irregularities on or off (they are zero without an irregularity
@@ -699,8 +1075,9 @@ impl FocusedTrain {
     ) -> ContactResult<()> {
         let fine = self.step;
         let track = self.irregularity_on.then(|| self.irregularity.as_ref());
+        let elastic = self.elastic_on;
         for g in self.groups.iter_mut() {
-            g.advance(dt, fine, drive, coupler_force, track)?;
+            g.advance(dt, fine, drive, coupler_force, track, elastic)?;
         }
         Ok(())
     }
@@ -748,15 +1125,30 @@ impl FocusedTrain {
             let g = &self.groups[slot.group];
             let forces = g.system.wheel_forces();
             let statics = g.system.wheelsets();
+            let elastic = self.elastic_on;
             for w in slot.first_wheelset..slot.first_wheelset + slot.wheelsets {
                 let f = &forces[w];
                 let p_static = statics[w].static_wheel_load;
                 let at = [slot.vehicle + 1, w - slot.first_wheelset + 1];
-                for wheel in &f.wheels {
+                let rails = match &g.track {
+                    Some(t) if elastic => t.points[w],
+                    _ => [RailPoint::default(); 2],
+                };
+                for (side, wheel) in f.wheels.iter().enumerate() {
                     let qp = wheel.derailment_coefficient();
                     let dpp = wheel.load_reduction(p_static);
-                    out[k..k + 4].copy_from_slice(&[wheel.vertical, wheel.lateral, qp, dpp]);
-                    k += 4;
+                    // Outward: −y (track frame) on the left rail, +y on the right.
+                    let outward = if side == 0 { -1.0 } else { 1.0 };
+                    let rail = &rails[side];
+                    out[k..k + WHEEL_OUTPUTS].copy_from_slice(&[
+                        wheel.vertical,
+                        wheel.lateral,
+                        qp,
+                        dpp,
+                        outward * rail.lateral,
+                        rail.vertical,
+                    ]);
+                    k += WHEEL_OUTPUTS;
                     if qp > peaks.qp {
                         peaks.qp = qp;
                         peaks.qp_at = at;

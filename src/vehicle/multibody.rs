@@ -289,6 +289,7 @@ struct Work {
     stage: MultibodyState,
     k: [MultibodyState; 4],
     force: Vec<Coords>,
+    wheels: Vec<WheelsetForces>,
 }
 
 /// The multibody system (see the module documentation).
@@ -315,6 +316,9 @@ pub struct Multibody {
     /// Accelerations of every body at the last evaluation of the outputs (relative to the frame;
     /// gravity balanced at rest, so a body at rest reads zero).
     accelerations: Vec<Coords>,
+    /// Step means (RK4 weights) of each wheelset's forces on the rails over the last step:
+    /// [P_left, Q_left, P_right, Q_right] in the outputs' signs (P down, Q outward) [N].
+    rail_loads: Vec<[f64; 4]>,
     work: Work,
     time: f64,
 }
@@ -383,7 +387,9 @@ impl Multibody {
                 stage: zeros(n),
                 k: [zeros(n), zeros(n), zeros(n), zeros(n)],
                 force: vec![[0.0; 6]; n],
+                wheels: vec![WheelsetForces::default(); nw],
             },
+            rail_loads: vec![[0.0; 4]; nw],
             time: 0.0,
         }
     }
@@ -742,8 +748,19 @@ impl Multibody {
         Ok(())
     }
 
+    /// The step means of the wheel forces on the rails over the last [`step`](Self::step):
+    /// per wheelset [P_left, Q_left, P_right, Q_right] (P down, Q outward) [N]. With these
+    /// RK4 weights the rails receive the impulse the wheelsets received from them.
+    pub fn rail_loads(&self) -> &[[f64; 4]] {
+        &self.rail_loads
+    }
+
     fn rk4(&mut self, h: f64, w: &mut Work) -> Result<()> {
         const C: [f64; 4] = [0.0, 0.5, 0.5, 1.0];
+        const WEIGHT: [f64; 4] = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
+        for l in self.rail_loads.iter_mut() {
+            *l = [0.0; 4];
+        }
         for (stage, c_stage) in C.iter().enumerate() {
             if stage == 0 {
                 w.stage.q.copy_from_slice(&self.state.q);
@@ -758,7 +775,14 @@ impl Multibody {
                     }
                 }
             }
-            self.forces(&w.stage, &mut w.force, None, None)?;
+            self.forces(&w.stage, &mut w.force, Some(&mut w.wheels), None)?;
+            for (l, f) in self.rail_loads.iter_mut().zip(&w.wheels) {
+                let [left, right] = &f.wheels;
+                let stage_loads = [left.vertical, left.lateral, right.vertical, right.lateral];
+                for (a, b) in l.iter_mut().zip(stage_loads) {
+                    *a += WEIGHT[stage] * b;
+                }
+            }
             let k = &mut w.k[stage];
             k.q.copy_from_slice(&w.stage.v);
             self.accelerate(&w.force, &mut k.v);

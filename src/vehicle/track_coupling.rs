@@ -154,6 +154,7 @@ impl WheelsetOnTrack {
                 self.rails[LEFT].rail_velocity(x),
                 self.rails[RIGHT].rail_velocity(x),
             ],
+            compliance: [0.0; 2],
         }
     }
 

@@ -36,6 +36,30 @@ impl HertzSpring {
         x * x.sqrt()
     }
 
+    /// Normal force of the Hertz spring in series with a linear compliance c [m/N] (the rail's
+    /// immediate response to the force within one implicit step): the P ≥ 0 with
+    /// G P^{2/3} + c P = δ. In s = P^{1/3} the residual G s² + c s³ − δ is convex for s > 0, so
+    /// Newton from the Hertz-only root (an upper bound) descends monotonically onto the root.
+    pub fn force_in_series(&self, approach: f64, compliance: f64) -> f64 {
+        if approach <= 0.0 {
+            return 0.0;
+        }
+        if compliance <= 0.0 {
+            return self.force(approach);
+        }
+        let g = self.constant;
+        let mut s = (approach / g).sqrt();
+        for _ in 0..30 {
+            let residual = g * s * s + compliance * s * s * s - approach;
+            let step = residual / (2.0 * g * s + 3.0 * compliance * s * s);
+            s -= step;
+            if step.abs() <= 1e-13 * s {
+                break;
+            }
+        }
+        s * s * s
+    }
+
     /// Static approach under a force, δ = G·P^(2/3) [m].
     pub fn approach(&self, force: f64) -> f64 {
         self.constant * force.max(0.0).powf(2.0 / 3.0)
@@ -155,6 +179,16 @@ impl EllipseShape {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn force_in_series_solves_the_series_spring() {
+        let h = HertzSpring::worn_tread(0.42);
+        let (p, c) = (120e3, 2.5e-10);
+        let delta = h.approach(p) + c * p;
+        assert!((h.force_in_series(delta, c) / p - 1.0).abs() < 1e-12);
+        assert_eq!(h.force_in_series(delta, 0.0), h.force(delta));
+        assert_eq!(h.force_in_series(-1e-6, c), 0.0);
+    }
 
     #[test]
     fn elliptic_integrals_match_tabulated_values() {
