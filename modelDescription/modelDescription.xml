@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table of heavy_haul_train (src/variables.rs) for one formation; do not edit by hand -->
-<fmiModelDescription fmiVersion="2.0" modelName="HeavyHaulTrain" guid="{0505d8ec-dce8-9dd5-7319-85602fb5a656}" description="Combined 2x10^4 t train: HXD1 + 105 C80 (loaded) + HXD1 + 105 C80 (loaded)" version="0.1.0" license="MIT" generationTool="heavy_haul_train 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HeavyHaulTrain" guid="{da88298f-a96d-e831-1501-a924a404713e}" description="Combined 2x10^4 t train: HXD1 + 105 C80 (loaded) + HXD1 + 105 C80 (loaded)" version="0.1.0" license="MIT" generationTool="heavy_haul_train 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HeavyHaulTrain" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -8673,903 +8673,1227 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 2156 -->
-    <ScalarVariable name="wheel_rail.friction" valueReference="2155" description="Wheel–rail friction coefficient of the focused vehicles&apos; contacts" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.05" max="1" start="0.3"/>
+    <ScalarVariable name="track.elastic" valueReference="2155" description="Run the focused vehicles on the elastic track of the formation (rails, sleepers, ballast in a window that moves with them); false: the rigid track" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 2157 -->
-    <ScalarVariable name="focus[1].vehicle" valueReference="2156" description="Which vehicle (1-based, from the head) focused model 1 is (fixed by the formation)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="107" max="107" start="107"/>
+    <ScalarVariable name="wheel_rail.friction" valueReference="2156" description="Wheel–rail friction coefficient of the focused vehicles&apos; contacts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.05" max="1" start="0.3"/>
     </ScalarVariable>
     <!-- index 2158 -->
-    <ScalarVariable name="focus[1].wheelset[1].left.P" valueReference="2157" description="Vehicle 107, wheelset 1, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].vehicle" valueReference="2157" description="Which vehicle (1-based, from the head) focused model 1 is (fixed by the formation)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="107" max="107" start="107"/>
     </ScalarVariable>
     <!-- index 2159 -->
-    <ScalarVariable name="focus[1].wheelset[1].left.Q" valueReference="2158" description="Vehicle 107, wheelset 1, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[1].left.P" valueReference="2158" description="Vehicle 107, wheelset 1, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2160 -->
-    <ScalarVariable name="focus[1].wheelset[1].left.QP" valueReference="2159" description="Vehicle 107, wheelset 1, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[1].left.Q" valueReference="2159" description="Vehicle 107, wheelset 1, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2161 -->
-    <ScalarVariable name="focus[1].wheelset[1].left.dPP" valueReference="2160" description="Vehicle 107, wheelset 1, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[1].left.QP" valueReference="2160" description="Vehicle 107, wheelset 1, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2162 -->
-    <ScalarVariable name="focus[1].wheelset[1].right.P" valueReference="2161" description="Vehicle 107, wheelset 1, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[1].left.dPP" valueReference="2161" description="Vehicle 107, wheelset 1, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2163 -->
-    <ScalarVariable name="focus[1].wheelset[1].right.Q" valueReference="2162" description="Vehicle 107, wheelset 1, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[1].left.rail_dy" valueReference="2162" description="Vehicle 107, wheelset 1, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2164 -->
-    <ScalarVariable name="focus[1].wheelset[1].right.QP" valueReference="2163" description="Vehicle 107, wheelset 1, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[1].left.rail_dz" valueReference="2163" description="Vehicle 107, wheelset 1, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2165 -->
-    <ScalarVariable name="focus[1].wheelset[1].right.dPP" valueReference="2164" description="Vehicle 107, wheelset 1, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[1].right.P" valueReference="2164" description="Vehicle 107, wheelset 1, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2166 -->
-    <ScalarVariable name="focus[1].wheelset[1].H" valueReference="2165" description="Vehicle 107, wheelset 1: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[1].right.Q" valueReference="2165" description="Vehicle 107, wheelset 1, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2167 -->
-    <ScalarVariable name="focus[1].wheelset[2].left.P" valueReference="2166" description="Vehicle 107, wheelset 2, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[1].right.QP" valueReference="2166" description="Vehicle 107, wheelset 1, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2168 -->
-    <ScalarVariable name="focus[1].wheelset[2].left.Q" valueReference="2167" description="Vehicle 107, wheelset 2, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[1].right.dPP" valueReference="2167" description="Vehicle 107, wheelset 1, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2169 -->
-    <ScalarVariable name="focus[1].wheelset[2].left.QP" valueReference="2168" description="Vehicle 107, wheelset 2, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[1].right.rail_dy" valueReference="2168" description="Vehicle 107, wheelset 1, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2170 -->
-    <ScalarVariable name="focus[1].wheelset[2].left.dPP" valueReference="2169" description="Vehicle 107, wheelset 2, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[1].right.rail_dz" valueReference="2169" description="Vehicle 107, wheelset 1, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2171 -->
-    <ScalarVariable name="focus[1].wheelset[2].right.P" valueReference="2170" description="Vehicle 107, wheelset 2, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[1].H" valueReference="2170" description="Vehicle 107, wheelset 1: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2172 -->
-    <ScalarVariable name="focus[1].wheelset[2].right.Q" valueReference="2171" description="Vehicle 107, wheelset 2, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[2].left.P" valueReference="2171" description="Vehicle 107, wheelset 2, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2173 -->
-    <ScalarVariable name="focus[1].wheelset[2].right.QP" valueReference="2172" description="Vehicle 107, wheelset 2, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[2].left.Q" valueReference="2172" description="Vehicle 107, wheelset 2, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2174 -->
-    <ScalarVariable name="focus[1].wheelset[2].right.dPP" valueReference="2173" description="Vehicle 107, wheelset 2, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[2].left.QP" valueReference="2173" description="Vehicle 107, wheelset 2, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2175 -->
-    <ScalarVariable name="focus[1].wheelset[2].H" valueReference="2174" description="Vehicle 107, wheelset 2: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[2].left.dPP" valueReference="2174" description="Vehicle 107, wheelset 2, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2176 -->
-    <ScalarVariable name="focus[1].wheelset[3].left.P" valueReference="2175" description="Vehicle 107, wheelset 3, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[2].left.rail_dy" valueReference="2175" description="Vehicle 107, wheelset 2, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2177 -->
-    <ScalarVariable name="focus[1].wheelset[3].left.Q" valueReference="2176" description="Vehicle 107, wheelset 3, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[2].left.rail_dz" valueReference="2176" description="Vehicle 107, wheelset 2, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2178 -->
-    <ScalarVariable name="focus[1].wheelset[3].left.QP" valueReference="2177" description="Vehicle 107, wheelset 3, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[2].right.P" valueReference="2177" description="Vehicle 107, wheelset 2, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2179 -->
-    <ScalarVariable name="focus[1].wheelset[3].left.dPP" valueReference="2178" description="Vehicle 107, wheelset 3, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[2].right.Q" valueReference="2178" description="Vehicle 107, wheelset 2, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2180 -->
-    <ScalarVariable name="focus[1].wheelset[3].right.P" valueReference="2179" description="Vehicle 107, wheelset 3, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[2].right.QP" valueReference="2179" description="Vehicle 107, wheelset 2, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2181 -->
-    <ScalarVariable name="focus[1].wheelset[3].right.Q" valueReference="2180" description="Vehicle 107, wheelset 3, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[2].right.dPP" valueReference="2180" description="Vehicle 107, wheelset 2, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2182 -->
-    <ScalarVariable name="focus[1].wheelset[3].right.QP" valueReference="2181" description="Vehicle 107, wheelset 3, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[2].right.rail_dy" valueReference="2181" description="Vehicle 107, wheelset 2, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2183 -->
-    <ScalarVariable name="focus[1].wheelset[3].right.dPP" valueReference="2182" description="Vehicle 107, wheelset 3, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[2].right.rail_dz" valueReference="2182" description="Vehicle 107, wheelset 2, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2184 -->
-    <ScalarVariable name="focus[1].wheelset[3].H" valueReference="2183" description="Vehicle 107, wheelset 3: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[2].H" valueReference="2183" description="Vehicle 107, wheelset 2: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2185 -->
-    <ScalarVariable name="focus[1].wheelset[4].left.P" valueReference="2184" description="Vehicle 107, wheelset 4, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[3].left.P" valueReference="2184" description="Vehicle 107, wheelset 3, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2186 -->
-    <ScalarVariable name="focus[1].wheelset[4].left.Q" valueReference="2185" description="Vehicle 107, wheelset 4, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[3].left.Q" valueReference="2185" description="Vehicle 107, wheelset 3, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2187 -->
-    <ScalarVariable name="focus[1].wheelset[4].left.QP" valueReference="2186" description="Vehicle 107, wheelset 4, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[3].left.QP" valueReference="2186" description="Vehicle 107, wheelset 3, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2188 -->
-    <ScalarVariable name="focus[1].wheelset[4].left.dPP" valueReference="2187" description="Vehicle 107, wheelset 4, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[3].left.dPP" valueReference="2187" description="Vehicle 107, wheelset 3, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2189 -->
-    <ScalarVariable name="focus[1].wheelset[4].right.P" valueReference="2188" description="Vehicle 107, wheelset 4, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[3].left.rail_dy" valueReference="2188" description="Vehicle 107, wheelset 3, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2190 -->
-    <ScalarVariable name="focus[1].wheelset[4].right.Q" valueReference="2189" description="Vehicle 107, wheelset 4, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[3].left.rail_dz" valueReference="2189" description="Vehicle 107, wheelset 3, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2191 -->
-    <ScalarVariable name="focus[1].wheelset[4].right.QP" valueReference="2190" description="Vehicle 107, wheelset 4, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[3].right.P" valueReference="2190" description="Vehicle 107, wheelset 3, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2192 -->
-    <ScalarVariable name="focus[1].wheelset[4].right.dPP" valueReference="2191" description="Vehicle 107, wheelset 4, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[3].right.Q" valueReference="2191" description="Vehicle 107, wheelset 3, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2193 -->
-    <ScalarVariable name="focus[1].wheelset[4].H" valueReference="2192" description="Vehicle 107, wheelset 4: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[3].right.QP" valueReference="2192" description="Vehicle 107, wheelset 3, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2194 -->
-    <ScalarVariable name="focus[1].wheelset[5].left.P" valueReference="2193" description="Vehicle 107, wheelset 5, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[3].right.dPP" valueReference="2193" description="Vehicle 107, wheelset 3, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2195 -->
-    <ScalarVariable name="focus[1].wheelset[5].left.Q" valueReference="2194" description="Vehicle 107, wheelset 5, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[3].right.rail_dy" valueReference="2194" description="Vehicle 107, wheelset 3, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2196 -->
-    <ScalarVariable name="focus[1].wheelset[5].left.QP" valueReference="2195" description="Vehicle 107, wheelset 5, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[3].right.rail_dz" valueReference="2195" description="Vehicle 107, wheelset 3, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2197 -->
-    <ScalarVariable name="focus[1].wheelset[5].left.dPP" valueReference="2196" description="Vehicle 107, wheelset 5, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[3].H" valueReference="2196" description="Vehicle 107, wheelset 3: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2198 -->
-    <ScalarVariable name="focus[1].wheelset[5].right.P" valueReference="2197" description="Vehicle 107, wheelset 5, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[4].left.P" valueReference="2197" description="Vehicle 107, wheelset 4, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2199 -->
-    <ScalarVariable name="focus[1].wheelset[5].right.Q" valueReference="2198" description="Vehicle 107, wheelset 5, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[4].left.Q" valueReference="2198" description="Vehicle 107, wheelset 4, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2200 -->
-    <ScalarVariable name="focus[1].wheelset[5].right.QP" valueReference="2199" description="Vehicle 107, wheelset 5, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[4].left.QP" valueReference="2199" description="Vehicle 107, wheelset 4, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2201 -->
-    <ScalarVariable name="focus[1].wheelset[5].right.dPP" valueReference="2200" description="Vehicle 107, wheelset 5, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[4].left.dPP" valueReference="2200" description="Vehicle 107, wheelset 4, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2202 -->
-    <ScalarVariable name="focus[1].wheelset[5].H" valueReference="2201" description="Vehicle 107, wheelset 5: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[4].left.rail_dy" valueReference="2201" description="Vehicle 107, wheelset 4, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2203 -->
-    <ScalarVariable name="focus[1].wheelset[6].left.P" valueReference="2202" description="Vehicle 107, wheelset 6, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[4].left.rail_dz" valueReference="2202" description="Vehicle 107, wheelset 4, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2204 -->
-    <ScalarVariable name="focus[1].wheelset[6].left.Q" valueReference="2203" description="Vehicle 107, wheelset 6, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[4].right.P" valueReference="2203" description="Vehicle 107, wheelset 4, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2205 -->
-    <ScalarVariable name="focus[1].wheelset[6].left.QP" valueReference="2204" description="Vehicle 107, wheelset 6, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[4].right.Q" valueReference="2204" description="Vehicle 107, wheelset 4, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2206 -->
-    <ScalarVariable name="focus[1].wheelset[6].left.dPP" valueReference="2205" description="Vehicle 107, wheelset 6, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[4].right.QP" valueReference="2205" description="Vehicle 107, wheelset 4, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2207 -->
-    <ScalarVariable name="focus[1].wheelset[6].right.P" valueReference="2206" description="Vehicle 107, wheelset 6, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[4].right.dPP" valueReference="2206" description="Vehicle 107, wheelset 4, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2208 -->
-    <ScalarVariable name="focus[1].wheelset[6].right.Q" valueReference="2207" description="Vehicle 107, wheelset 6, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[4].right.rail_dy" valueReference="2207" description="Vehicle 107, wheelset 4, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2209 -->
-    <ScalarVariable name="focus[1].wheelset[6].right.QP" valueReference="2208" description="Vehicle 107, wheelset 6, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[4].right.rail_dz" valueReference="2208" description="Vehicle 107, wheelset 4, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2210 -->
-    <ScalarVariable name="focus[1].wheelset[6].right.dPP" valueReference="2209" description="Vehicle 107, wheelset 6, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[4].H" valueReference="2209" description="Vehicle 107, wheelset 4: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2211 -->
-    <ScalarVariable name="focus[1].wheelset[6].H" valueReference="2210" description="Vehicle 107, wheelset 6: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[5].left.P" valueReference="2210" description="Vehicle 107, wheelset 5, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2212 -->
-    <ScalarVariable name="focus[1].wheelset[7].left.P" valueReference="2211" description="Vehicle 107, wheelset 7, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[5].left.Q" valueReference="2211" description="Vehicle 107, wheelset 5, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2213 -->
-    <ScalarVariable name="focus[1].wheelset[7].left.Q" valueReference="2212" description="Vehicle 107, wheelset 7, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[5].left.QP" valueReference="2212" description="Vehicle 107, wheelset 5, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2214 -->
-    <ScalarVariable name="focus[1].wheelset[7].left.QP" valueReference="2213" description="Vehicle 107, wheelset 7, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[5].left.dPP" valueReference="2213" description="Vehicle 107, wheelset 5, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2215 -->
-    <ScalarVariable name="focus[1].wheelset[7].left.dPP" valueReference="2214" description="Vehicle 107, wheelset 7, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[5].left.rail_dy" valueReference="2214" description="Vehicle 107, wheelset 5, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2216 -->
-    <ScalarVariable name="focus[1].wheelset[7].right.P" valueReference="2215" description="Vehicle 107, wheelset 7, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[5].left.rail_dz" valueReference="2215" description="Vehicle 107, wheelset 5, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2217 -->
-    <ScalarVariable name="focus[1].wheelset[7].right.Q" valueReference="2216" description="Vehicle 107, wheelset 7, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[5].right.P" valueReference="2216" description="Vehicle 107, wheelset 5, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2218 -->
-    <ScalarVariable name="focus[1].wheelset[7].right.QP" valueReference="2217" description="Vehicle 107, wheelset 7, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[5].right.Q" valueReference="2217" description="Vehicle 107, wheelset 5, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2219 -->
-    <ScalarVariable name="focus[1].wheelset[7].right.dPP" valueReference="2218" description="Vehicle 107, wheelset 7, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[5].right.QP" valueReference="2218" description="Vehicle 107, wheelset 5, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2220 -->
-    <ScalarVariable name="focus[1].wheelset[7].H" valueReference="2219" description="Vehicle 107, wheelset 7: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[5].right.dPP" valueReference="2219" description="Vehicle 107, wheelset 5, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2221 -->
-    <ScalarVariable name="focus[1].wheelset[8].left.P" valueReference="2220" description="Vehicle 107, wheelset 8, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[5].right.rail_dy" valueReference="2220" description="Vehicle 107, wheelset 5, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2222 -->
-    <ScalarVariable name="focus[1].wheelset[8].left.Q" valueReference="2221" description="Vehicle 107, wheelset 8, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[5].right.rail_dz" valueReference="2221" description="Vehicle 107, wheelset 5, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2223 -->
-    <ScalarVariable name="focus[1].wheelset[8].left.QP" valueReference="2222" description="Vehicle 107, wheelset 8, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[5].H" valueReference="2222" description="Vehicle 107, wheelset 5: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2224 -->
-    <ScalarVariable name="focus[1].wheelset[8].left.dPP" valueReference="2223" description="Vehicle 107, wheelset 8, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[6].left.P" valueReference="2223" description="Vehicle 107, wheelset 6, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2225 -->
-    <ScalarVariable name="focus[1].wheelset[8].right.P" valueReference="2224" description="Vehicle 107, wheelset 8, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[6].left.Q" valueReference="2224" description="Vehicle 107, wheelset 6, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2226 -->
-    <ScalarVariable name="focus[1].wheelset[8].right.Q" valueReference="2225" description="Vehicle 107, wheelset 8, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[6].left.QP" valueReference="2225" description="Vehicle 107, wheelset 6, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2227 -->
-    <ScalarVariable name="focus[1].wheelset[8].right.QP" valueReference="2226" description="Vehicle 107, wheelset 8, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[6].left.dPP" valueReference="2226" description="Vehicle 107, wheelset 6, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2228 -->
-    <ScalarVariable name="focus[1].wheelset[8].right.dPP" valueReference="2227" description="Vehicle 107, wheelset 8, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[6].left.rail_dy" valueReference="2227" description="Vehicle 107, wheelset 6, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2229 -->
-    <ScalarVariable name="focus[1].wheelset[8].H" valueReference="2228" description="Vehicle 107, wheelset 8: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[6].left.rail_dz" valueReference="2228" description="Vehicle 107, wheelset 6, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2230 -->
-    <ScalarVariable name="focus[2].vehicle" valueReference="2229" description="Which vehicle (1-based, from the head) focused model 2 is (fixed by the formation)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="106" max="106" start="106"/>
+    <ScalarVariable name="focus[1].wheelset[6].right.P" valueReference="2229" description="Vehicle 107, wheelset 6, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2231 -->
-    <ScalarVariable name="focus[2].wheelset[1].left.P" valueReference="2230" description="Vehicle 106, wheelset 1, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[6].right.Q" valueReference="2230" description="Vehicle 107, wheelset 6, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2232 -->
-    <ScalarVariable name="focus[2].wheelset[1].left.Q" valueReference="2231" description="Vehicle 106, wheelset 1, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[6].right.QP" valueReference="2231" description="Vehicle 107, wheelset 6, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2233 -->
-    <ScalarVariable name="focus[2].wheelset[1].left.QP" valueReference="2232" description="Vehicle 106, wheelset 1, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[6].right.dPP" valueReference="2232" description="Vehicle 107, wheelset 6, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2234 -->
-    <ScalarVariable name="focus[2].wheelset[1].left.dPP" valueReference="2233" description="Vehicle 106, wheelset 1, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[6].right.rail_dy" valueReference="2233" description="Vehicle 107, wheelset 6, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2235 -->
-    <ScalarVariable name="focus[2].wheelset[1].right.P" valueReference="2234" description="Vehicle 106, wheelset 1, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[6].right.rail_dz" valueReference="2234" description="Vehicle 107, wheelset 6, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2236 -->
-    <ScalarVariable name="focus[2].wheelset[1].right.Q" valueReference="2235" description="Vehicle 106, wheelset 1, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[6].H" valueReference="2235" description="Vehicle 107, wheelset 6: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2237 -->
-    <ScalarVariable name="focus[2].wheelset[1].right.QP" valueReference="2236" description="Vehicle 106, wheelset 1, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[7].left.P" valueReference="2236" description="Vehicle 107, wheelset 7, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2238 -->
-    <ScalarVariable name="focus[2].wheelset[1].right.dPP" valueReference="2237" description="Vehicle 106, wheelset 1, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[7].left.Q" valueReference="2237" description="Vehicle 107, wheelset 7, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2239 -->
-    <ScalarVariable name="focus[2].wheelset[1].H" valueReference="2238" description="Vehicle 106, wheelset 1: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[7].left.QP" valueReference="2238" description="Vehicle 107, wheelset 7, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2240 -->
-    <ScalarVariable name="focus[2].wheelset[2].left.P" valueReference="2239" description="Vehicle 106, wheelset 2, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[7].left.dPP" valueReference="2239" description="Vehicle 107, wheelset 7, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2241 -->
-    <ScalarVariable name="focus[2].wheelset[2].left.Q" valueReference="2240" description="Vehicle 106, wheelset 2, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[7].left.rail_dy" valueReference="2240" description="Vehicle 107, wheelset 7, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2242 -->
-    <ScalarVariable name="focus[2].wheelset[2].left.QP" valueReference="2241" description="Vehicle 106, wheelset 2, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[7].left.rail_dz" valueReference="2241" description="Vehicle 107, wheelset 7, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2243 -->
-    <ScalarVariable name="focus[2].wheelset[2].left.dPP" valueReference="2242" description="Vehicle 106, wheelset 2, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[7].right.P" valueReference="2242" description="Vehicle 107, wheelset 7, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2244 -->
-    <ScalarVariable name="focus[2].wheelset[2].right.P" valueReference="2243" description="Vehicle 106, wheelset 2, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[7].right.Q" valueReference="2243" description="Vehicle 107, wheelset 7, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2245 -->
-    <ScalarVariable name="focus[2].wheelset[2].right.Q" valueReference="2244" description="Vehicle 106, wheelset 2, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[7].right.QP" valueReference="2244" description="Vehicle 107, wheelset 7, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2246 -->
-    <ScalarVariable name="focus[2].wheelset[2].right.QP" valueReference="2245" description="Vehicle 106, wheelset 2, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[7].right.dPP" valueReference="2245" description="Vehicle 107, wheelset 7, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2247 -->
-    <ScalarVariable name="focus[2].wheelset[2].right.dPP" valueReference="2246" description="Vehicle 106, wheelset 2, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[7].right.rail_dy" valueReference="2246" description="Vehicle 107, wheelset 7, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2248 -->
-    <ScalarVariable name="focus[2].wheelset[2].H" valueReference="2247" description="Vehicle 106, wheelset 2: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[7].right.rail_dz" valueReference="2247" description="Vehicle 107, wheelset 7, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2249 -->
-    <ScalarVariable name="focus[2].wheelset[3].left.P" valueReference="2248" description="Vehicle 106, wheelset 3, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[7].H" valueReference="2248" description="Vehicle 107, wheelset 7: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2250 -->
-    <ScalarVariable name="focus[2].wheelset[3].left.Q" valueReference="2249" description="Vehicle 106, wheelset 3, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[8].left.P" valueReference="2249" description="Vehicle 107, wheelset 8, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2251 -->
-    <ScalarVariable name="focus[2].wheelset[3].left.QP" valueReference="2250" description="Vehicle 106, wheelset 3, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[8].left.Q" valueReference="2250" description="Vehicle 107, wheelset 8, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2252 -->
-    <ScalarVariable name="focus[2].wheelset[3].left.dPP" valueReference="2251" description="Vehicle 106, wheelset 3, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[8].left.QP" valueReference="2251" description="Vehicle 107, wheelset 8, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2253 -->
-    <ScalarVariable name="focus[2].wheelset[3].right.P" valueReference="2252" description="Vehicle 106, wheelset 3, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[8].left.dPP" valueReference="2252" description="Vehicle 107, wheelset 8, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2254 -->
-    <ScalarVariable name="focus[2].wheelset[3].right.Q" valueReference="2253" description="Vehicle 106, wheelset 3, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[8].left.rail_dy" valueReference="2253" description="Vehicle 107, wheelset 8, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2255 -->
-    <ScalarVariable name="focus[2].wheelset[3].right.QP" valueReference="2254" description="Vehicle 106, wheelset 3, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[8].left.rail_dz" valueReference="2254" description="Vehicle 107, wheelset 8, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2256 -->
-    <ScalarVariable name="focus[2].wheelset[3].right.dPP" valueReference="2255" description="Vehicle 106, wheelset 3, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[8].right.P" valueReference="2255" description="Vehicle 107, wheelset 8, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2257 -->
-    <ScalarVariable name="focus[2].wheelset[3].H" valueReference="2256" description="Vehicle 106, wheelset 3: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[8].right.Q" valueReference="2256" description="Vehicle 107, wheelset 8, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2258 -->
-    <ScalarVariable name="focus[2].wheelset[4].left.P" valueReference="2257" description="Vehicle 106, wheelset 4, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[8].right.QP" valueReference="2257" description="Vehicle 107, wheelset 8, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2259 -->
-    <ScalarVariable name="focus[2].wheelset[4].left.Q" valueReference="2258" description="Vehicle 106, wheelset 4, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[1].wheelset[8].right.dPP" valueReference="2258" description="Vehicle 107, wheelset 8, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2260 -->
-    <ScalarVariable name="focus[2].wheelset[4].left.QP" valueReference="2259" description="Vehicle 106, wheelset 4, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[8].right.rail_dy" valueReference="2259" description="Vehicle 107, wheelset 8, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2261 -->
-    <ScalarVariable name="focus[2].wheelset[4].left.dPP" valueReference="2260" description="Vehicle 106, wheelset 4, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[1].wheelset[8].right.rail_dz" valueReference="2260" description="Vehicle 107, wheelset 8, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2262 -->
-    <ScalarVariable name="focus[2].wheelset[4].right.P" valueReference="2261" description="Vehicle 106, wheelset 4, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[8].H" valueReference="2261" description="Vehicle 107, wheelset 8: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2263 -->
-    <ScalarVariable name="focus[2].wheelset[4].right.Q" valueReference="2262" description="Vehicle 106, wheelset 4, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].vehicle" valueReference="2262" description="Which vehicle (1-based, from the head) focused model 2 is (fixed by the formation)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="106" max="106" start="106"/>
     </ScalarVariable>
     <!-- index 2264 -->
-    <ScalarVariable name="focus[2].wheelset[4].right.QP" valueReference="2263" description="Vehicle 106, wheelset 4, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[2].wheelset[1].left.P" valueReference="2263" description="Vehicle 106, wheelset 1, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2265 -->
-    <ScalarVariable name="focus[2].wheelset[4].right.dPP" valueReference="2264" description="Vehicle 106, wheelset 4, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[2].wheelset[1].left.Q" valueReference="2264" description="Vehicle 106, wheelset 1, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2266 -->
-    <ScalarVariable name="focus[2].wheelset[4].H" valueReference="2265" description="Vehicle 106, wheelset 4: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[1].left.QP" valueReference="2265" description="Vehicle 106, wheelset 1, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2267 -->
-    <ScalarVariable name="focus[3].vehicle" valueReference="2266" description="Which vehicle (1-based, from the head) focused model 3 is (fixed by the formation)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="108" max="108" start="108"/>
+    <ScalarVariable name="focus[2].wheelset[1].left.dPP" valueReference="2266" description="Vehicle 106, wheelset 1, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2268 -->
-    <ScalarVariable name="focus[3].wheelset[1].left.P" valueReference="2267" description="Vehicle 108, wheelset 1, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[1].left.rail_dy" valueReference="2267" description="Vehicle 106, wheelset 1, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2269 -->
-    <ScalarVariable name="focus[3].wheelset[1].left.Q" valueReference="2268" description="Vehicle 108, wheelset 1, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[1].left.rail_dz" valueReference="2268" description="Vehicle 106, wheelset 1, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2270 -->
-    <ScalarVariable name="focus[3].wheelset[1].left.QP" valueReference="2269" description="Vehicle 108, wheelset 1, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[2].wheelset[1].right.P" valueReference="2269" description="Vehicle 106, wheelset 1, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2271 -->
-    <ScalarVariable name="focus[3].wheelset[1].left.dPP" valueReference="2270" description="Vehicle 108, wheelset 1, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[2].wheelset[1].right.Q" valueReference="2270" description="Vehicle 106, wheelset 1, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2272 -->
-    <ScalarVariable name="focus[3].wheelset[1].right.P" valueReference="2271" description="Vehicle 108, wheelset 1, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[1].right.QP" valueReference="2271" description="Vehicle 106, wheelset 1, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2273 -->
-    <ScalarVariable name="focus[3].wheelset[1].right.Q" valueReference="2272" description="Vehicle 108, wheelset 1, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[1].right.dPP" valueReference="2272" description="Vehicle 106, wheelset 1, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2274 -->
-    <ScalarVariable name="focus[3].wheelset[1].right.QP" valueReference="2273" description="Vehicle 108, wheelset 1, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[2].wheelset[1].right.rail_dy" valueReference="2273" description="Vehicle 106, wheelset 1, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2275 -->
-    <ScalarVariable name="focus[3].wheelset[1].right.dPP" valueReference="2274" description="Vehicle 108, wheelset 1, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[2].wheelset[1].right.rail_dz" valueReference="2274" description="Vehicle 106, wheelset 1, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2276 -->
-    <ScalarVariable name="focus[3].wheelset[1].H" valueReference="2275" description="Vehicle 108, wheelset 1: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[1].H" valueReference="2275" description="Vehicle 106, wheelset 1: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2277 -->
-    <ScalarVariable name="focus[3].wheelset[2].left.P" valueReference="2276" description="Vehicle 108, wheelset 2, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[2].left.P" valueReference="2276" description="Vehicle 106, wheelset 2, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2278 -->
-    <ScalarVariable name="focus[3].wheelset[2].left.Q" valueReference="2277" description="Vehicle 108, wheelset 2, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[2].left.Q" valueReference="2277" description="Vehicle 106, wheelset 2, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2279 -->
-    <ScalarVariable name="focus[3].wheelset[2].left.QP" valueReference="2278" description="Vehicle 108, wheelset 2, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[2].left.QP" valueReference="2278" description="Vehicle 106, wheelset 2, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2280 -->
-    <ScalarVariable name="focus[3].wheelset[2].left.dPP" valueReference="2279" description="Vehicle 108, wheelset 2, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[2].left.dPP" valueReference="2279" description="Vehicle 106, wheelset 2, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2281 -->
-    <ScalarVariable name="focus[3].wheelset[2].right.P" valueReference="2280" description="Vehicle 108, wheelset 2, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[2].left.rail_dy" valueReference="2280" description="Vehicle 106, wheelset 2, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2282 -->
-    <ScalarVariable name="focus[3].wheelset[2].right.Q" valueReference="2281" description="Vehicle 108, wheelset 2, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[2].left.rail_dz" valueReference="2281" description="Vehicle 106, wheelset 2, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2283 -->
-    <ScalarVariable name="focus[3].wheelset[2].right.QP" valueReference="2282" description="Vehicle 108, wheelset 2, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[2].wheelset[2].right.P" valueReference="2282" description="Vehicle 106, wheelset 2, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2284 -->
-    <ScalarVariable name="focus[3].wheelset[2].right.dPP" valueReference="2283" description="Vehicle 108, wheelset 2, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[2].wheelset[2].right.Q" valueReference="2283" description="Vehicle 106, wheelset 2, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2285 -->
-    <ScalarVariable name="focus[3].wheelset[2].H" valueReference="2284" description="Vehicle 108, wheelset 2: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[2].right.QP" valueReference="2284" description="Vehicle 106, wheelset 2, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2286 -->
-    <ScalarVariable name="focus[3].wheelset[3].left.P" valueReference="2285" description="Vehicle 108, wheelset 3, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[2].right.dPP" valueReference="2285" description="Vehicle 106, wheelset 2, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2287 -->
-    <ScalarVariable name="focus[3].wheelset[3].left.Q" valueReference="2286" description="Vehicle 108, wheelset 3, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[2].right.rail_dy" valueReference="2286" description="Vehicle 106, wheelset 2, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2288 -->
-    <ScalarVariable name="focus[3].wheelset[3].left.QP" valueReference="2287" description="Vehicle 108, wheelset 3, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[2].wheelset[2].right.rail_dz" valueReference="2287" description="Vehicle 106, wheelset 2, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2289 -->
-    <ScalarVariable name="focus[3].wheelset[3].left.dPP" valueReference="2288" description="Vehicle 108, wheelset 3, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[2].wheelset[2].H" valueReference="2288" description="Vehicle 106, wheelset 2: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2290 -->
-    <ScalarVariable name="focus[3].wheelset[3].right.P" valueReference="2289" description="Vehicle 108, wheelset 3, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[3].left.P" valueReference="2289" description="Vehicle 106, wheelset 3, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2291 -->
-    <ScalarVariable name="focus[3].wheelset[3].right.Q" valueReference="2290" description="Vehicle 108, wheelset 3, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[3].left.Q" valueReference="2290" description="Vehicle 106, wheelset 3, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2292 -->
-    <ScalarVariable name="focus[3].wheelset[3].right.QP" valueReference="2291" description="Vehicle 108, wheelset 3, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[3].left.QP" valueReference="2291" description="Vehicle 106, wheelset 3, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2293 -->
-    <ScalarVariable name="focus[3].wheelset[3].right.dPP" valueReference="2292" description="Vehicle 108, wheelset 3, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[3].left.dPP" valueReference="2292" description="Vehicle 106, wheelset 3, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2294 -->
-    <ScalarVariable name="focus[3].wheelset[3].H" valueReference="2293" description="Vehicle 108, wheelset 3: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[3].left.rail_dy" valueReference="2293" description="Vehicle 106, wheelset 3, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2295 -->
-    <ScalarVariable name="focus[3].wheelset[4].left.P" valueReference="2294" description="Vehicle 108, wheelset 4, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[3].left.rail_dz" valueReference="2294" description="Vehicle 106, wheelset 3, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2296 -->
-    <ScalarVariable name="focus[3].wheelset[4].left.Q" valueReference="2295" description="Vehicle 108, wheelset 4, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[3].right.P" valueReference="2295" description="Vehicle 106, wheelset 3, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2297 -->
-    <ScalarVariable name="focus[3].wheelset[4].left.QP" valueReference="2296" description="Vehicle 108, wheelset 4, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[2].wheelset[3].right.Q" valueReference="2296" description="Vehicle 106, wheelset 3, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2298 -->
-    <ScalarVariable name="focus[3].wheelset[4].left.dPP" valueReference="2297" description="Vehicle 108, wheelset 4, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[3].right.QP" valueReference="2297" description="Vehicle 106, wheelset 3, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2299 -->
-    <ScalarVariable name="focus[3].wheelset[4].right.P" valueReference="2298" description="Vehicle 108, wheelset 4, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[3].right.dPP" valueReference="2298" description="Vehicle 106, wheelset 3, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2300 -->
-    <ScalarVariable name="focus[3].wheelset[4].right.Q" valueReference="2299" description="Vehicle 108, wheelset 4, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[3].right.rail_dy" valueReference="2299" description="Vehicle 106, wheelset 3, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2301 -->
-    <ScalarVariable name="focus[3].wheelset[4].right.QP" valueReference="2300" description="Vehicle 108, wheelset 4, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[2].wheelset[3].right.rail_dz" valueReference="2300" description="Vehicle 106, wheelset 3, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2302 -->
-    <ScalarVariable name="focus[3].wheelset[4].right.dPP" valueReference="2301" description="Vehicle 108, wheelset 4, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[2].wheelset[3].H" valueReference="2301" description="Vehicle 106, wheelset 3: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2303 -->
-    <ScalarVariable name="focus[3].wheelset[4].H" valueReference="2302" description="Vehicle 108, wheelset 4: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[4].left.P" valueReference="2302" description="Vehicle 106, wheelset 4, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2304 -->
-    <ScalarVariable name="focus[4].vehicle" valueReference="2303" description="Which vehicle (1-based, from the head) focused model 4 is (fixed by the formation)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="169" max="169" start="169"/>
+    <ScalarVariable name="focus[2].wheelset[4].left.Q" valueReference="2303" description="Vehicle 106, wheelset 4, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2305 -->
-    <ScalarVariable name="focus[4].wheelset[1].left.P" valueReference="2304" description="Vehicle 169, wheelset 1, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[4].left.QP" valueReference="2304" description="Vehicle 106, wheelset 4, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2306 -->
-    <ScalarVariable name="focus[4].wheelset[1].left.Q" valueReference="2305" description="Vehicle 169, wheelset 1, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[4].left.dPP" valueReference="2305" description="Vehicle 106, wheelset 4, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2307 -->
-    <ScalarVariable name="focus[4].wheelset[1].left.QP" valueReference="2306" description="Vehicle 169, wheelset 1, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[2].wheelset[4].left.rail_dy" valueReference="2306" description="Vehicle 106, wheelset 4, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2308 -->
-    <ScalarVariable name="focus[4].wheelset[1].left.dPP" valueReference="2307" description="Vehicle 169, wheelset 1, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[2].wheelset[4].left.rail_dz" valueReference="2307" description="Vehicle 106, wheelset 4, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2309 -->
-    <ScalarVariable name="focus[4].wheelset[1].right.P" valueReference="2308" description="Vehicle 169, wheelset 1, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[4].right.P" valueReference="2308" description="Vehicle 106, wheelset 4, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2310 -->
-    <ScalarVariable name="focus[4].wheelset[1].right.Q" valueReference="2309" description="Vehicle 169, wheelset 1, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[4].right.Q" valueReference="2309" description="Vehicle 106, wheelset 4, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2311 -->
-    <ScalarVariable name="focus[4].wheelset[1].right.QP" valueReference="2310" description="Vehicle 169, wheelset 1, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[4].right.QP" valueReference="2310" description="Vehicle 106, wheelset 4, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2312 -->
-    <ScalarVariable name="focus[4].wheelset[1].right.dPP" valueReference="2311" description="Vehicle 169, wheelset 1, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[4].right.dPP" valueReference="2311" description="Vehicle 106, wheelset 4, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2313 -->
-    <ScalarVariable name="focus[4].wheelset[1].H" valueReference="2312" description="Vehicle 169, wheelset 1: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[4].right.rail_dy" valueReference="2312" description="Vehicle 106, wheelset 4, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2314 -->
-    <ScalarVariable name="focus[4].wheelset[2].left.P" valueReference="2313" description="Vehicle 169, wheelset 2, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[2].wheelset[4].right.rail_dz" valueReference="2313" description="Vehicle 106, wheelset 4, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2315 -->
-    <ScalarVariable name="focus[4].wheelset[2].left.Q" valueReference="2314" description="Vehicle 169, wheelset 2, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[4].H" valueReference="2314" description="Vehicle 106, wheelset 4: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2316 -->
-    <ScalarVariable name="focus[4].wheelset[2].left.QP" valueReference="2315" description="Vehicle 169, wheelset 2, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[3].vehicle" valueReference="2315" description="Which vehicle (1-based, from the head) focused model 3 is (fixed by the formation)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="108" max="108" start="108"/>
     </ScalarVariable>
     <!-- index 2317 -->
-    <ScalarVariable name="focus[4].wheelset[2].left.dPP" valueReference="2316" description="Vehicle 169, wheelset 2, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[3].wheelset[1].left.P" valueReference="2316" description="Vehicle 108, wheelset 1, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2318 -->
-    <ScalarVariable name="focus[4].wheelset[2].right.P" valueReference="2317" description="Vehicle 169, wheelset 2, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[1].left.Q" valueReference="2317" description="Vehicle 108, wheelset 1, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2319 -->
-    <ScalarVariable name="focus[4].wheelset[2].right.Q" valueReference="2318" description="Vehicle 169, wheelset 2, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[3].wheelset[1].left.QP" valueReference="2318" description="Vehicle 108, wheelset 1, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2320 -->
-    <ScalarVariable name="focus[4].wheelset[2].right.QP" valueReference="2319" description="Vehicle 169, wheelset 2, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[1].left.dPP" valueReference="2319" description="Vehicle 108, wheelset 1, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2321 -->
-    <ScalarVariable name="focus[4].wheelset[2].right.dPP" valueReference="2320" description="Vehicle 169, wheelset 2, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[3].wheelset[1].left.rail_dy" valueReference="2320" description="Vehicle 108, wheelset 1, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2322 -->
-    <ScalarVariable name="focus[4].wheelset[2].H" valueReference="2321" description="Vehicle 169, wheelset 2: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[3].wheelset[1].left.rail_dz" valueReference="2321" description="Vehicle 108, wheelset 1, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2323 -->
-    <ScalarVariable name="focus[4].wheelset[3].left.P" valueReference="2322" description="Vehicle 169, wheelset 3, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[1].right.P" valueReference="2322" description="Vehicle 108, wheelset 1, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2324 -->
-    <ScalarVariable name="focus[4].wheelset[3].left.Q" valueReference="2323" description="Vehicle 169, wheelset 3, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[1].right.Q" valueReference="2323" description="Vehicle 108, wheelset 1, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2325 -->
-    <ScalarVariable name="focus[4].wheelset[3].left.QP" valueReference="2324" description="Vehicle 169, wheelset 3, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[1].right.QP" valueReference="2324" description="Vehicle 108, wheelset 1, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2326 -->
-    <ScalarVariable name="focus[4].wheelset[3].left.dPP" valueReference="2325" description="Vehicle 169, wheelset 3, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[1].right.dPP" valueReference="2325" description="Vehicle 108, wheelset 1, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2327 -->
-    <ScalarVariable name="focus[4].wheelset[3].right.P" valueReference="2326" description="Vehicle 169, wheelset 3, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[3].wheelset[1].right.rail_dy" valueReference="2326" description="Vehicle 108, wheelset 1, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2328 -->
-    <ScalarVariable name="focus[4].wheelset[3].right.Q" valueReference="2327" description="Vehicle 169, wheelset 3, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[3].wheelset[1].right.rail_dz" valueReference="2327" description="Vehicle 108, wheelset 1, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2329 -->
-    <ScalarVariable name="focus[4].wheelset[3].right.QP" valueReference="2328" description="Vehicle 169, wheelset 3, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[3].wheelset[1].H" valueReference="2328" description="Vehicle 108, wheelset 1: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2330 -->
-    <ScalarVariable name="focus[4].wheelset[3].right.dPP" valueReference="2329" description="Vehicle 169, wheelset 3, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[3].wheelset[2].left.P" valueReference="2329" description="Vehicle 108, wheelset 2, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2331 -->
-    <ScalarVariable name="focus[4].wheelset[3].H" valueReference="2330" description="Vehicle 169, wheelset 3: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[2].left.Q" valueReference="2330" description="Vehicle 108, wheelset 2, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2332 -->
-    <ScalarVariable name="focus[4].wheelset[4].left.P" valueReference="2331" description="Vehicle 169, wheelset 4, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[3].wheelset[2].left.QP" valueReference="2331" description="Vehicle 108, wheelset 2, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2333 -->
-    <ScalarVariable name="focus[4].wheelset[4].left.Q" valueReference="2332" description="Vehicle 169, wheelset 4, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[3].wheelset[2].left.dPP" valueReference="2332" description="Vehicle 108, wheelset 2, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2334 -->
-    <ScalarVariable name="focus[4].wheelset[4].left.QP" valueReference="2333" description="Vehicle 169, wheelset 4, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[3].wheelset[2].left.rail_dy" valueReference="2333" description="Vehicle 108, wheelset 2, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2335 -->
-    <ScalarVariable name="focus[4].wheelset[4].left.dPP" valueReference="2334" description="Vehicle 169, wheelset 4, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[3].wheelset[2].left.rail_dz" valueReference="2334" description="Vehicle 108, wheelset 2, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2336 -->
-    <ScalarVariable name="focus[4].wheelset[4].right.P" valueReference="2335" description="Vehicle 169, wheelset 4, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[2].right.P" valueReference="2335" description="Vehicle 108, wheelset 2, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2337 -->
-    <ScalarVariable name="focus[4].wheelset[4].right.Q" valueReference="2336" description="Vehicle 169, wheelset 4, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[2].right.Q" valueReference="2336" description="Vehicle 108, wheelset 2, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2338 -->
-    <ScalarVariable name="focus[4].wheelset[4].right.QP" valueReference="2337" description="Vehicle 169, wheelset 4, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[2].right.QP" valueReference="2337" description="Vehicle 108, wheelset 2, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2339 -->
-    <ScalarVariable name="focus[4].wheelset[4].right.dPP" valueReference="2338" description="Vehicle 169, wheelset 4, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[2].right.dPP" valueReference="2338" description="Vehicle 108, wheelset 2, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2340 -->
-    <ScalarVariable name="focus[4].wheelset[4].H" valueReference="2339" description="Vehicle 169, wheelset 4: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[3].wheelset[2].right.rail_dy" valueReference="2339" description="Vehicle 108, wheelset 2, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2341 -->
-    <ScalarVariable name="focus[1].body[1].ay" valueReference="2340" description="Vehicle 107, car body 1: lateral acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="focus[3].wheelset[2].right.rail_dz" valueReference="2340" description="Vehicle 108, wheelset 2, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2342 -->
-    <ScalarVariable name="focus[1].body[1].az" valueReference="2341" description="Vehicle 107, car body 1: vertical acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="focus[3].wheelset[2].H" valueReference="2341" description="Vehicle 108, wheelset 2: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2343 -->
-    <ScalarVariable name="focus[1].body[2].ay" valueReference="2342" description="Vehicle 107, car body 2: lateral acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="focus[3].wheelset[3].left.P" valueReference="2342" description="Vehicle 108, wheelset 3, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2344 -->
-    <ScalarVariable name="focus[1].body[2].az" valueReference="2343" description="Vehicle 107, car body 2: vertical acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="focus[3].wheelset[3].left.Q" valueReference="2343" description="Vehicle 108, wheelset 3, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2345 -->
-    <ScalarVariable name="focus[2].body[1].ay" valueReference="2344" description="Vehicle 106, car body 1: lateral acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="focus[3].wheelset[3].left.QP" valueReference="2344" description="Vehicle 108, wheelset 3, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2346 -->
-    <ScalarVariable name="focus[2].body[1].az" valueReference="2345" description="Vehicle 106, car body 1: vertical acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="focus[3].wheelset[3].left.dPP" valueReference="2345" description="Vehicle 108, wheelset 3, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2347 -->
-    <ScalarVariable name="focus[3].body[1].ay" valueReference="2346" description="Vehicle 108, car body 1: lateral acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="focus[3].wheelset[3].left.rail_dy" valueReference="2346" description="Vehicle 108, wheelset 3, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2348 -->
-    <ScalarVariable name="focus[3].body[1].az" valueReference="2347" description="Vehicle 108, car body 1: vertical acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="focus[3].wheelset[3].left.rail_dz" valueReference="2347" description="Vehicle 108, wheelset 3, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2349 -->
-    <ScalarVariable name="focus[4].body[1].ay" valueReference="2348" description="Vehicle 169, car body 1: lateral acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="focus[3].wheelset[3].right.P" valueReference="2348" description="Vehicle 108, wheelset 3, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2350 -->
-    <ScalarVariable name="focus[4].body[1].az" valueReference="2349" description="Vehicle 169, car body 1: vertical acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="focus[3].wheelset[3].right.Q" valueReference="2349" description="Vehicle 108, wheelset 3, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2351 -->
-    <ScalarVariable name="coupler[105].swing_front" valueReference="2350" description="Coupler 105 (live in 3D): swing angle of the front vehicle&apos;s coupler relative to its car body, counter-clockwise seen from above" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="focus[3].wheelset[3].right.QP" valueReference="2350" description="Vehicle 108, wheelset 3, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2352 -->
-    <ScalarVariable name="coupler[105].swing_rear" valueReference="2351" description="Coupler 105 (live in 3D): swing angle of the rear vehicle&apos;s coupler relative to its car body" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="focus[3].wheelset[3].right.dPP" valueReference="2351" description="Vehicle 108, wheelset 3, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2353 -->
-    <ScalarVariable name="coupler[105].lateral_force" valueReference="2352" description="Coupler 105 (live in 3D): lateral force of the coupler bar on the front vehicle&apos;s car body, positive to the left (the rear body feels the opposite)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[3].wheelset[3].right.rail_dy" valueReference="2352" description="Vehicle 108, wheelset 3, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2354 -->
-    <ScalarVariable name="coupler[105].vertical_force" valueReference="2353" description="Coupler 105 (live in 3D): vertical force between the coupler heads, positive pushing the front head up" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[3].wheelset[3].right.rail_dz" valueReference="2353" description="Vehicle 108, wheelset 3, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2355 -->
-    <ScalarVariable name="coupler[106].swing_front" valueReference="2354" description="Coupler 106 (live in 3D): swing angle of the front vehicle&apos;s coupler relative to its car body, counter-clockwise seen from above" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="focus[3].wheelset[3].H" valueReference="2354" description="Vehicle 108, wheelset 3: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2356 -->
-    <ScalarVariable name="coupler[106].swing_rear" valueReference="2355" description="Coupler 106 (live in 3D): swing angle of the rear vehicle&apos;s coupler relative to its car body" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="focus[3].wheelset[4].left.P" valueReference="2355" description="Vehicle 108, wheelset 4, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2357 -->
-    <ScalarVariable name="coupler[106].lateral_force" valueReference="2356" description="Coupler 106 (live in 3D): lateral force of the coupler bar on the front vehicle&apos;s car body, positive to the left (the rear body feels the opposite)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[4].left.Q" valueReference="2356" description="Vehicle 108, wheelset 4, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2358 -->
-    <ScalarVariable name="coupler[106].vertical_force" valueReference="2357" description="Coupler 106 (live in 3D): vertical force between the coupler heads, positive pushing the front head up" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[3].wheelset[4].left.QP" valueReference="2357" description="Vehicle 108, wheelset 4, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2359 -->
-    <ScalarVariable name="coupler[107].swing_front" valueReference="2358" description="Coupler 107 (live in 3D): swing angle of the front vehicle&apos;s coupler relative to its car body, counter-clockwise seen from above" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="focus[3].wheelset[4].left.dPP" valueReference="2358" description="Vehicle 108, wheelset 4, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2360 -->
-    <ScalarVariable name="coupler[107].swing_rear" valueReference="2359" description="Coupler 107 (live in 3D): swing angle of the rear vehicle&apos;s coupler relative to its car body" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="focus[3].wheelset[4].left.rail_dy" valueReference="2359" description="Vehicle 108, wheelset 4, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2361 -->
-    <ScalarVariable name="coupler[107].lateral_force" valueReference="2360" description="Coupler 107 (live in 3D): lateral force of the coupler bar on the front vehicle&apos;s car body, positive to the left (the rear body feels the opposite)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[3].wheelset[4].left.rail_dz" valueReference="2360" description="Vehicle 108, wheelset 4, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2362 -->
-    <ScalarVariable name="coupler[107].vertical_force" valueReference="2361" description="Coupler 107 (live in 3D): vertical force between the coupler heads, positive pushing the front head up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[4].right.P" valueReference="2361" description="Vehicle 108, wheelset 4, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2363 -->
-    <ScalarVariable name="coupler[108].swing_front" valueReference="2362" description="Coupler 108 (live in 3D): swing angle of the front vehicle&apos;s coupler relative to its car body, counter-clockwise seen from above" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="focus[3].wheelset[4].right.Q" valueReference="2362" description="Vehicle 108, wheelset 4, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2364 -->
-    <ScalarVariable name="coupler[108].swing_rear" valueReference="2363" description="Coupler 108 (live in 3D): swing angle of the rear vehicle&apos;s coupler relative to its car body" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="focus[3].wheelset[4].right.QP" valueReference="2363" description="Vehicle 108, wheelset 4, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2365 -->
-    <ScalarVariable name="coupler[108].lateral_force" valueReference="2364" description="Coupler 108 (live in 3D): lateral force of the coupler bar on the front vehicle&apos;s car body, positive to the left (the rear body feels the opposite)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[3].wheelset[4].right.dPP" valueReference="2364" description="Vehicle 108, wheelset 4, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2366 -->
-    <ScalarVariable name="coupler[108].vertical_force" valueReference="2365" description="Coupler 108 (live in 3D): vertical force between the coupler heads, positive pushing the front head up" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[3].wheelset[4].right.rail_dy" valueReference="2365" description="Vehicle 108, wheelset 4, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2367 -->
-    <ScalarVariable name="coupler[168].swing_front" valueReference="2366" description="Coupler 168 (live in 3D): swing angle of the front vehicle&apos;s coupler relative to its car body, counter-clockwise seen from above" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="focus[3].wheelset[4].right.rail_dz" valueReference="2366" description="Vehicle 108, wheelset 4, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2368 -->
-    <ScalarVariable name="coupler[168].swing_rear" valueReference="2367" description="Coupler 168 (live in 3D): swing angle of the rear vehicle&apos;s coupler relative to its car body" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
-    </ScalarVariable>
-    <!-- index 2369 -->
-    <ScalarVariable name="coupler[168].lateral_force" valueReference="2368" description="Coupler 168 (live in 3D): lateral force of the coupler bar on the front vehicle&apos;s car body, positive to the left (the rear body feels the opposite)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[4].H" valueReference="2367" description="Vehicle 108, wheelset 4: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
+    <!-- index 2369 -->
+    <ScalarVariable name="focus[4].vehicle" valueReference="2368" description="Which vehicle (1-based, from the head) focused model 4 is (fixed by the formation)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="169" max="169" start="169"/>
+    </ScalarVariable>
     <!-- index 2370 -->
-    <ScalarVariable name="coupler[168].vertical_force" valueReference="2369" description="Coupler 168 (live in 3D): vertical force between the coupler heads, positive pushing the front head up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[4].wheelset[1].left.P" valueReference="2369" description="Vehicle 169, wheelset 1, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2371 -->
-    <ScalarVariable name="coupler[169].swing_front" valueReference="2370" description="Coupler 169 (live in 3D): swing angle of the front vehicle&apos;s coupler relative to its car body, counter-clockwise seen from above" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="focus[4].wheelset[1].left.Q" valueReference="2370" description="Vehicle 169, wheelset 1, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2372 -->
-    <ScalarVariable name="coupler[169].swing_rear" valueReference="2371" description="Coupler 169 (live in 3D): swing angle of the rear vehicle&apos;s coupler relative to its car body" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="focus[4].wheelset[1].left.QP" valueReference="2371" description="Vehicle 169, wheelset 1, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2373 -->
-    <ScalarVariable name="coupler[169].lateral_force" valueReference="2372" description="Coupler 169 (live in 3D): lateral force of the coupler bar on the front vehicle&apos;s car body, positive to the left (the rear body feels the opposite)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[4].wheelset[1].left.dPP" valueReference="2372" description="Vehicle 169, wheelset 1, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2374 -->
-    <ScalarVariable name="coupler[169].vertical_force" valueReference="2373" description="Coupler 169 (live in 3D): vertical force between the coupler heads, positive pushing the front head up" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="focus[4].wheelset[1].left.rail_dy" valueReference="2373" description="Vehicle 169, wheelset 1, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2375 -->
-    <ScalarVariable name="train.max_QP" valueReference="2374" description="Largest derailment coefficient Q/P of the focused vehicles&apos; wheels so far" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[4].wheelset[1].left.rail_dz" valueReference="2374" description="Vehicle 169, wheelset 1, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2376 -->
-    <ScalarVariable name="train.max_dPP" valueReference="2375" description="Largest wheel load reduction rate of the focused vehicles&apos; wheels so far" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="focus[4].wheelset[1].right.P" valueReference="2375" description="Vehicle 169, wheelset 1, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2377 -->
-    <ScalarVariable name="train.max_QP_vehicle" valueReference="2376" description="The vehicle (1-based; 0 before any) where train.max_QP occurred" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="focus[4].wheelset[1].right.Q" valueReference="2376" description="Vehicle 169, wheelset 1, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2378 -->
-    <ScalarVariable name="train.max_dPP_vehicle" valueReference="2377" description="The vehicle (1-based; 0 before any) where train.max_dPP occurred" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="focus[4].wheelset[1].right.QP" valueReference="2377" description="Vehicle 169, wheelset 1, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2379 -->
-    <ScalarVariable name="train.max_QP_wheelset" valueReference="2378" description="The wheelset (1-based; 0 before any) where train.max_QP occurred" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="focus[4].wheelset[1].right.dPP" valueReference="2378" description="Vehicle 169, wheelset 1, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2380 -->
-    <ScalarVariable name="train.max_dPP_wheelset" valueReference="2379" description="The wheelset (1-based; 0 before any) where train.max_dPP occurred" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="focus[4].wheelset[1].right.rail_dy" valueReference="2379" description="Vehicle 169, wheelset 1, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 2381 -->
+    <ScalarVariable name="focus[4].wheelset[1].right.rail_dz" valueReference="2380" description="Vehicle 169, wheelset 1, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 2382 -->
+    <ScalarVariable name="focus[4].wheelset[1].H" valueReference="2381" description="Vehicle 169, wheelset 1: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2383 -->
+    <ScalarVariable name="focus[4].wheelset[2].left.P" valueReference="2382" description="Vehicle 169, wheelset 2, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2384 -->
+    <ScalarVariable name="focus[4].wheelset[2].left.Q" valueReference="2383" description="Vehicle 169, wheelset 2, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2385 -->
+    <ScalarVariable name="focus[4].wheelset[2].left.QP" valueReference="2384" description="Vehicle 169, wheelset 2, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 2386 -->
+    <ScalarVariable name="focus[4].wheelset[2].left.dPP" valueReference="2385" description="Vehicle 169, wheelset 2, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 2387 -->
+    <ScalarVariable name="focus[4].wheelset[2].left.rail_dy" valueReference="2386" description="Vehicle 169, wheelset 2, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 2388 -->
+    <ScalarVariable name="focus[4].wheelset[2].left.rail_dz" valueReference="2387" description="Vehicle 169, wheelset 2, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 2389 -->
+    <ScalarVariable name="focus[4].wheelset[2].right.P" valueReference="2388" description="Vehicle 169, wheelset 2, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2390 -->
+    <ScalarVariable name="focus[4].wheelset[2].right.Q" valueReference="2389" description="Vehicle 169, wheelset 2, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2391 -->
+    <ScalarVariable name="focus[4].wheelset[2].right.QP" valueReference="2390" description="Vehicle 169, wheelset 2, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 2392 -->
+    <ScalarVariable name="focus[4].wheelset[2].right.dPP" valueReference="2391" description="Vehicle 169, wheelset 2, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 2393 -->
+    <ScalarVariable name="focus[4].wheelset[2].right.rail_dy" valueReference="2392" description="Vehicle 169, wheelset 2, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 2394 -->
+    <ScalarVariable name="focus[4].wheelset[2].right.rail_dz" valueReference="2393" description="Vehicle 169, wheelset 2, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 2395 -->
+    <ScalarVariable name="focus[4].wheelset[2].H" valueReference="2394" description="Vehicle 169, wheelset 2: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2396 -->
+    <ScalarVariable name="focus[4].wheelset[3].left.P" valueReference="2395" description="Vehicle 169, wheelset 3, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2397 -->
+    <ScalarVariable name="focus[4].wheelset[3].left.Q" valueReference="2396" description="Vehicle 169, wheelset 3, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2398 -->
+    <ScalarVariable name="focus[4].wheelset[3].left.QP" valueReference="2397" description="Vehicle 169, wheelset 3, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 2399 -->
+    <ScalarVariable name="focus[4].wheelset[3].left.dPP" valueReference="2398" description="Vehicle 169, wheelset 3, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 2400 -->
+    <ScalarVariable name="focus[4].wheelset[3].left.rail_dy" valueReference="2399" description="Vehicle 169, wheelset 3, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 2401 -->
+    <ScalarVariable name="focus[4].wheelset[3].left.rail_dz" valueReference="2400" description="Vehicle 169, wheelset 3, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 2402 -->
+    <ScalarVariable name="focus[4].wheelset[3].right.P" valueReference="2401" description="Vehicle 169, wheelset 3, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2403 -->
+    <ScalarVariable name="focus[4].wheelset[3].right.Q" valueReference="2402" description="Vehicle 169, wheelset 3, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2404 -->
+    <ScalarVariable name="focus[4].wheelset[3].right.QP" valueReference="2403" description="Vehicle 169, wheelset 3, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 2405 -->
+    <ScalarVariable name="focus[4].wheelset[3].right.dPP" valueReference="2404" description="Vehicle 169, wheelset 3, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 2406 -->
+    <ScalarVariable name="focus[4].wheelset[3].right.rail_dy" valueReference="2405" description="Vehicle 169, wheelset 3, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 2407 -->
+    <ScalarVariable name="focus[4].wheelset[3].right.rail_dz" valueReference="2406" description="Vehicle 169, wheelset 3, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 2408 -->
+    <ScalarVariable name="focus[4].wheelset[3].H" valueReference="2407" description="Vehicle 169, wheelset 3: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2409 -->
+    <ScalarVariable name="focus[4].wheelset[4].left.P" valueReference="2408" description="Vehicle 169, wheelset 4, left wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2410 -->
+    <ScalarVariable name="focus[4].wheelset[4].left.Q" valueReference="2409" description="Vehicle 169, wheelset 4, left wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2411 -->
+    <ScalarVariable name="focus[4].wheelset[4].left.QP" valueReference="2410" description="Vehicle 169, wheelset 4, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 2412 -->
+    <ScalarVariable name="focus[4].wheelset[4].left.dPP" valueReference="2411" description="Vehicle 169, wheelset 4, left wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 2413 -->
+    <ScalarVariable name="focus[4].wheelset[4].left.rail_dy" valueReference="2412" description="Vehicle 169, wheelset 4, left wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 2414 -->
+    <ScalarVariable name="focus[4].wheelset[4].left.rail_dz" valueReference="2413" description="Vehicle 169, wheelset 4, left wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 2415 -->
+    <ScalarVariable name="focus[4].wheelset[4].right.P" valueReference="2414" description="Vehicle 169, wheelset 4, right wheel: vertical wheel–rail force on the rail, positive downward" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2416 -->
+    <ScalarVariable name="focus[4].wheelset[4].right.Q" valueReference="2415" description="Vehicle 169, wheelset 4, right wheel: lateral wheel–rail force on the rail, positive outward (field side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2417 -->
+    <ScalarVariable name="focus[4].wheelset[4].right.QP" valueReference="2416" description="Vehicle 169, wheelset 4, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 2418 -->
+    <ScalarVariable name="focus[4].wheelset[4].right.dPP" valueReference="2417" description="Vehicle 169, wheelset 4, right wheel: wheel load reduction rate (P_static − P)/P_static" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 2419 -->
+    <ScalarVariable name="focus[4].wheelset[4].right.rail_dy" valueReference="2418" description="Vehicle 169, wheelset 4, right wheel: lateral displacement of the rail head under the wheel, positive outward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 2420 -->
+    <ScalarVariable name="focus[4].wheelset[4].right.rail_dz" valueReference="2419" description="Vehicle 169, wheelset 4, right wheel: vertical displacement of the rail under the wheel, positive downward (elastic track; 0 on the rigid track)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 2421 -->
+    <ScalarVariable name="focus[4].wheelset[4].H" valueReference="2420" description="Vehicle 169, wheelset 4: net lateral force on the track H = Q_left − Q_right (outward Q), positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2422 -->
+    <ScalarVariable name="focus[1].body[1].ay" valueReference="2421" description="Vehicle 107, car body 1: lateral acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 2423 -->
+    <ScalarVariable name="focus[1].body[1].az" valueReference="2422" description="Vehicle 107, car body 1: vertical acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 2424 -->
+    <ScalarVariable name="focus[1].body[2].ay" valueReference="2423" description="Vehicle 107, car body 2: lateral acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 2425 -->
+    <ScalarVariable name="focus[1].body[2].az" valueReference="2424" description="Vehicle 107, car body 2: vertical acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 2426 -->
+    <ScalarVariable name="focus[2].body[1].ay" valueReference="2425" description="Vehicle 106, car body 1: lateral acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 2427 -->
+    <ScalarVariable name="focus[2].body[1].az" valueReference="2426" description="Vehicle 106, car body 1: vertical acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 2428 -->
+    <ScalarVariable name="focus[3].body[1].ay" valueReference="2427" description="Vehicle 108, car body 1: lateral acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 2429 -->
+    <ScalarVariable name="focus[3].body[1].az" valueReference="2428" description="Vehicle 108, car body 1: vertical acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 2430 -->
+    <ScalarVariable name="focus[4].body[1].ay" valueReference="2429" description="Vehicle 169, car body 1: lateral acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 2431 -->
+    <ScalarVariable name="focus[4].body[1].az" valueReference="2430" description="Vehicle 169, car body 1: vertical acceleration at the centre of mass (dynamic part, zero at rest)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 2432 -->
+    <ScalarVariable name="coupler[105].swing_front" valueReference="2431" description="Coupler 105 (live in 3D): swing angle of the front vehicle&apos;s coupler relative to its car body, counter-clockwise seen from above" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 2433 -->
+    <ScalarVariable name="coupler[105].swing_rear" valueReference="2432" description="Coupler 105 (live in 3D): swing angle of the rear vehicle&apos;s coupler relative to its car body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 2434 -->
+    <ScalarVariable name="coupler[105].lateral_force" valueReference="2433" description="Coupler 105 (live in 3D): lateral force of the coupler bar on the front vehicle&apos;s car body, positive to the left (the rear body feels the opposite)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2435 -->
+    <ScalarVariable name="coupler[105].vertical_force" valueReference="2434" description="Coupler 105 (live in 3D): vertical force between the coupler heads, positive pushing the front head up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2436 -->
+    <ScalarVariable name="coupler[106].swing_front" valueReference="2435" description="Coupler 106 (live in 3D): swing angle of the front vehicle&apos;s coupler relative to its car body, counter-clockwise seen from above" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 2437 -->
+    <ScalarVariable name="coupler[106].swing_rear" valueReference="2436" description="Coupler 106 (live in 3D): swing angle of the rear vehicle&apos;s coupler relative to its car body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 2438 -->
+    <ScalarVariable name="coupler[106].lateral_force" valueReference="2437" description="Coupler 106 (live in 3D): lateral force of the coupler bar on the front vehicle&apos;s car body, positive to the left (the rear body feels the opposite)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2439 -->
+    <ScalarVariable name="coupler[106].vertical_force" valueReference="2438" description="Coupler 106 (live in 3D): vertical force between the coupler heads, positive pushing the front head up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2440 -->
+    <ScalarVariable name="coupler[107].swing_front" valueReference="2439" description="Coupler 107 (live in 3D): swing angle of the front vehicle&apos;s coupler relative to its car body, counter-clockwise seen from above" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 2441 -->
+    <ScalarVariable name="coupler[107].swing_rear" valueReference="2440" description="Coupler 107 (live in 3D): swing angle of the rear vehicle&apos;s coupler relative to its car body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 2442 -->
+    <ScalarVariable name="coupler[107].lateral_force" valueReference="2441" description="Coupler 107 (live in 3D): lateral force of the coupler bar on the front vehicle&apos;s car body, positive to the left (the rear body feels the opposite)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2443 -->
+    <ScalarVariable name="coupler[107].vertical_force" valueReference="2442" description="Coupler 107 (live in 3D): vertical force between the coupler heads, positive pushing the front head up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2444 -->
+    <ScalarVariable name="coupler[108].swing_front" valueReference="2443" description="Coupler 108 (live in 3D): swing angle of the front vehicle&apos;s coupler relative to its car body, counter-clockwise seen from above" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 2445 -->
+    <ScalarVariable name="coupler[108].swing_rear" valueReference="2444" description="Coupler 108 (live in 3D): swing angle of the rear vehicle&apos;s coupler relative to its car body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 2446 -->
+    <ScalarVariable name="coupler[108].lateral_force" valueReference="2445" description="Coupler 108 (live in 3D): lateral force of the coupler bar on the front vehicle&apos;s car body, positive to the left (the rear body feels the opposite)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2447 -->
+    <ScalarVariable name="coupler[108].vertical_force" valueReference="2446" description="Coupler 108 (live in 3D): vertical force between the coupler heads, positive pushing the front head up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2448 -->
+    <ScalarVariable name="coupler[168].swing_front" valueReference="2447" description="Coupler 168 (live in 3D): swing angle of the front vehicle&apos;s coupler relative to its car body, counter-clockwise seen from above" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 2449 -->
+    <ScalarVariable name="coupler[168].swing_rear" valueReference="2448" description="Coupler 168 (live in 3D): swing angle of the rear vehicle&apos;s coupler relative to its car body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 2450 -->
+    <ScalarVariable name="coupler[168].lateral_force" valueReference="2449" description="Coupler 168 (live in 3D): lateral force of the coupler bar on the front vehicle&apos;s car body, positive to the left (the rear body feels the opposite)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2451 -->
+    <ScalarVariable name="coupler[168].vertical_force" valueReference="2450" description="Coupler 168 (live in 3D): vertical force between the coupler heads, positive pushing the front head up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2452 -->
+    <ScalarVariable name="coupler[169].swing_front" valueReference="2451" description="Coupler 169 (live in 3D): swing angle of the front vehicle&apos;s coupler relative to its car body, counter-clockwise seen from above" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 2453 -->
+    <ScalarVariable name="coupler[169].swing_rear" valueReference="2452" description="Coupler 169 (live in 3D): swing angle of the rear vehicle&apos;s coupler relative to its car body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 2454 -->
+    <ScalarVariable name="coupler[169].lateral_force" valueReference="2453" description="Coupler 169 (live in 3D): lateral force of the coupler bar on the front vehicle&apos;s car body, positive to the left (the rear body feels the opposite)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2455 -->
+    <ScalarVariable name="coupler[169].vertical_force" valueReference="2454" description="Coupler 169 (live in 3D): vertical force between the coupler heads, positive pushing the front head up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 2456 -->
+    <ScalarVariable name="train.max_QP" valueReference="2455" description="Largest derailment coefficient Q/P of the focused vehicles&apos; wheels so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 2457 -->
+    <ScalarVariable name="train.max_dPP" valueReference="2456" description="Largest wheel load reduction rate of the focused vehicles&apos; wheels so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 2458 -->
+    <ScalarVariable name="train.max_QP_vehicle" valueReference="2457" description="The vehicle (1-based; 0 before any) where train.max_QP occurred" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 2459 -->
+    <ScalarVariable name="train.max_dPP_vehicle" valueReference="2458" description="The vehicle (1-based; 0 before any) where train.max_dPP occurred" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 2460 -->
+    <ScalarVariable name="train.max_QP_wheelset" valueReference="2459" description="The wheelset (1-based; 0 before any) where train.max_QP occurred" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 2461 -->
+    <ScalarVariable name="train.max_dPP_wheelset" valueReference="2460" description="The wheelset (1-based; 0 before any) where train.max_dPP occurred" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
@@ -11274,7 +11598,6 @@
       <Unknown index="2151" dependencies=""/>
       <Unknown index="2152" dependencies=""/>
       <Unknown index="2153" dependencies=""/>
-      <Unknown index="2158" dependencies=""/>
       <Unknown index="2159" dependencies=""/>
       <Unknown index="2160" dependencies=""/>
       <Unknown index="2161" dependencies=""/>
@@ -11346,6 +11669,7 @@
       <Unknown index="2227" dependencies=""/>
       <Unknown index="2228" dependencies=""/>
       <Unknown index="2229" dependencies=""/>
+      <Unknown index="2230" dependencies=""/>
       <Unknown index="2231" dependencies=""/>
       <Unknown index="2232" dependencies=""/>
       <Unknown index="2233" dependencies=""/>
@@ -11378,10 +11702,10 @@
       <Unknown index="2260" dependencies=""/>
       <Unknown index="2261" dependencies=""/>
       <Unknown index="2262" dependencies=""/>
-      <Unknown index="2263" dependencies=""/>
       <Unknown index="2264" dependencies=""/>
       <Unknown index="2265" dependencies=""/>
       <Unknown index="2266" dependencies=""/>
+      <Unknown index="2267" dependencies=""/>
       <Unknown index="2268" dependencies=""/>
       <Unknown index="2269" dependencies=""/>
       <Unknown index="2270" dependencies=""/>
@@ -11418,6 +11742,7 @@
       <Unknown index="2301" dependencies=""/>
       <Unknown index="2302" dependencies=""/>
       <Unknown index="2303" dependencies=""/>
+      <Unknown index="2304" dependencies=""/>
       <Unknown index="2305" dependencies=""/>
       <Unknown index="2306" dependencies=""/>
       <Unknown index="2307" dependencies=""/>
@@ -11429,7 +11754,6 @@
       <Unknown index="2313" dependencies=""/>
       <Unknown index="2314" dependencies=""/>
       <Unknown index="2315" dependencies=""/>
-      <Unknown index="2316" dependencies=""/>
       <Unknown index="2317" dependencies=""/>
       <Unknown index="2318" dependencies=""/>
       <Unknown index="2319" dependencies=""/>
@@ -11482,7 +11806,6 @@
       <Unknown index="2366" dependencies=""/>
       <Unknown index="2367" dependencies=""/>
       <Unknown index="2368" dependencies=""/>
-      <Unknown index="2369" dependencies=""/>
       <Unknown index="2370" dependencies=""/>
       <Unknown index="2371" dependencies=""/>
       <Unknown index="2372" dependencies=""/>
@@ -11494,6 +11817,87 @@
       <Unknown index="2378" dependencies=""/>
       <Unknown index="2379" dependencies=""/>
       <Unknown index="2380" dependencies=""/>
+      <Unknown index="2381" dependencies=""/>
+      <Unknown index="2382" dependencies=""/>
+      <Unknown index="2383" dependencies=""/>
+      <Unknown index="2384" dependencies=""/>
+      <Unknown index="2385" dependencies=""/>
+      <Unknown index="2386" dependencies=""/>
+      <Unknown index="2387" dependencies=""/>
+      <Unknown index="2388" dependencies=""/>
+      <Unknown index="2389" dependencies=""/>
+      <Unknown index="2390" dependencies=""/>
+      <Unknown index="2391" dependencies=""/>
+      <Unknown index="2392" dependencies=""/>
+      <Unknown index="2393" dependencies=""/>
+      <Unknown index="2394" dependencies=""/>
+      <Unknown index="2395" dependencies=""/>
+      <Unknown index="2396" dependencies=""/>
+      <Unknown index="2397" dependencies=""/>
+      <Unknown index="2398" dependencies=""/>
+      <Unknown index="2399" dependencies=""/>
+      <Unknown index="2400" dependencies=""/>
+      <Unknown index="2401" dependencies=""/>
+      <Unknown index="2402" dependencies=""/>
+      <Unknown index="2403" dependencies=""/>
+      <Unknown index="2404" dependencies=""/>
+      <Unknown index="2405" dependencies=""/>
+      <Unknown index="2406" dependencies=""/>
+      <Unknown index="2407" dependencies=""/>
+      <Unknown index="2408" dependencies=""/>
+      <Unknown index="2409" dependencies=""/>
+      <Unknown index="2410" dependencies=""/>
+      <Unknown index="2411" dependencies=""/>
+      <Unknown index="2412" dependencies=""/>
+      <Unknown index="2413" dependencies=""/>
+      <Unknown index="2414" dependencies=""/>
+      <Unknown index="2415" dependencies=""/>
+      <Unknown index="2416" dependencies=""/>
+      <Unknown index="2417" dependencies=""/>
+      <Unknown index="2418" dependencies=""/>
+      <Unknown index="2419" dependencies=""/>
+      <Unknown index="2420" dependencies=""/>
+      <Unknown index="2421" dependencies=""/>
+      <Unknown index="2422" dependencies=""/>
+      <Unknown index="2423" dependencies=""/>
+      <Unknown index="2424" dependencies=""/>
+      <Unknown index="2425" dependencies=""/>
+      <Unknown index="2426" dependencies=""/>
+      <Unknown index="2427" dependencies=""/>
+      <Unknown index="2428" dependencies=""/>
+      <Unknown index="2429" dependencies=""/>
+      <Unknown index="2430" dependencies=""/>
+      <Unknown index="2431" dependencies=""/>
+      <Unknown index="2432" dependencies=""/>
+      <Unknown index="2433" dependencies=""/>
+      <Unknown index="2434" dependencies=""/>
+      <Unknown index="2435" dependencies=""/>
+      <Unknown index="2436" dependencies=""/>
+      <Unknown index="2437" dependencies=""/>
+      <Unknown index="2438" dependencies=""/>
+      <Unknown index="2439" dependencies=""/>
+      <Unknown index="2440" dependencies=""/>
+      <Unknown index="2441" dependencies=""/>
+      <Unknown index="2442" dependencies=""/>
+      <Unknown index="2443" dependencies=""/>
+      <Unknown index="2444" dependencies=""/>
+      <Unknown index="2445" dependencies=""/>
+      <Unknown index="2446" dependencies=""/>
+      <Unknown index="2447" dependencies=""/>
+      <Unknown index="2448" dependencies=""/>
+      <Unknown index="2449" dependencies=""/>
+      <Unknown index="2450" dependencies=""/>
+      <Unknown index="2451" dependencies=""/>
+      <Unknown index="2452" dependencies=""/>
+      <Unknown index="2453" dependencies=""/>
+      <Unknown index="2454" dependencies=""/>
+      <Unknown index="2455" dependencies=""/>
+      <Unknown index="2456" dependencies=""/>
+      <Unknown index="2457" dependencies=""/>
+      <Unknown index="2458" dependencies=""/>
+      <Unknown index="2459" dependencies=""/>
+      <Unknown index="2460" dependencies=""/>
+      <Unknown index="2461" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="455"/>
@@ -13195,7 +13599,6 @@
       <Unknown index="2151"/>
       <Unknown index="2152"/>
       <Unknown index="2153"/>
-      <Unknown index="2158"/>
       <Unknown index="2159"/>
       <Unknown index="2160"/>
       <Unknown index="2161"/>
@@ -13267,6 +13670,7 @@
       <Unknown index="2227"/>
       <Unknown index="2228"/>
       <Unknown index="2229"/>
+      <Unknown index="2230"/>
       <Unknown index="2231"/>
       <Unknown index="2232"/>
       <Unknown index="2233"/>
@@ -13299,10 +13703,10 @@
       <Unknown index="2260"/>
       <Unknown index="2261"/>
       <Unknown index="2262"/>
-      <Unknown index="2263"/>
       <Unknown index="2264"/>
       <Unknown index="2265"/>
       <Unknown index="2266"/>
+      <Unknown index="2267"/>
       <Unknown index="2268"/>
       <Unknown index="2269"/>
       <Unknown index="2270"/>
@@ -13339,6 +13743,7 @@
       <Unknown index="2301"/>
       <Unknown index="2302"/>
       <Unknown index="2303"/>
+      <Unknown index="2304"/>
       <Unknown index="2305"/>
       <Unknown index="2306"/>
       <Unknown index="2307"/>
@@ -13350,7 +13755,6 @@
       <Unknown index="2313"/>
       <Unknown index="2314"/>
       <Unknown index="2315"/>
-      <Unknown index="2316"/>
       <Unknown index="2317"/>
       <Unknown index="2318"/>
       <Unknown index="2319"/>
@@ -13403,7 +13807,6 @@
       <Unknown index="2366"/>
       <Unknown index="2367"/>
       <Unknown index="2368"/>
-      <Unknown index="2369"/>
       <Unknown index="2370"/>
       <Unknown index="2371"/>
       <Unknown index="2372"/>
@@ -13415,6 +13818,87 @@
       <Unknown index="2378"/>
       <Unknown index="2379"/>
       <Unknown index="2380"/>
+      <Unknown index="2381"/>
+      <Unknown index="2382"/>
+      <Unknown index="2383"/>
+      <Unknown index="2384"/>
+      <Unknown index="2385"/>
+      <Unknown index="2386"/>
+      <Unknown index="2387"/>
+      <Unknown index="2388"/>
+      <Unknown index="2389"/>
+      <Unknown index="2390"/>
+      <Unknown index="2391"/>
+      <Unknown index="2392"/>
+      <Unknown index="2393"/>
+      <Unknown index="2394"/>
+      <Unknown index="2395"/>
+      <Unknown index="2396"/>
+      <Unknown index="2397"/>
+      <Unknown index="2398"/>
+      <Unknown index="2399"/>
+      <Unknown index="2400"/>
+      <Unknown index="2401"/>
+      <Unknown index="2402"/>
+      <Unknown index="2403"/>
+      <Unknown index="2404"/>
+      <Unknown index="2405"/>
+      <Unknown index="2406"/>
+      <Unknown index="2407"/>
+      <Unknown index="2408"/>
+      <Unknown index="2409"/>
+      <Unknown index="2410"/>
+      <Unknown index="2411"/>
+      <Unknown index="2412"/>
+      <Unknown index="2413"/>
+      <Unknown index="2414"/>
+      <Unknown index="2415"/>
+      <Unknown index="2416"/>
+      <Unknown index="2417"/>
+      <Unknown index="2418"/>
+      <Unknown index="2419"/>
+      <Unknown index="2420"/>
+      <Unknown index="2421"/>
+      <Unknown index="2422"/>
+      <Unknown index="2423"/>
+      <Unknown index="2424"/>
+      <Unknown index="2425"/>
+      <Unknown index="2426"/>
+      <Unknown index="2427"/>
+      <Unknown index="2428"/>
+      <Unknown index="2429"/>
+      <Unknown index="2430"/>
+      <Unknown index="2431"/>
+      <Unknown index="2432"/>
+      <Unknown index="2433"/>
+      <Unknown index="2434"/>
+      <Unknown index="2435"/>
+      <Unknown index="2436"/>
+      <Unknown index="2437"/>
+      <Unknown index="2438"/>
+      <Unknown index="2439"/>
+      <Unknown index="2440"/>
+      <Unknown index="2441"/>
+      <Unknown index="2442"/>
+      <Unknown index="2443"/>
+      <Unknown index="2444"/>
+      <Unknown index="2445"/>
+      <Unknown index="2446"/>
+      <Unknown index="2447"/>
+      <Unknown index="2448"/>
+      <Unknown index="2449"/>
+      <Unknown index="2450"/>
+      <Unknown index="2451"/>
+      <Unknown index="2452"/>
+      <Unknown index="2453"/>
+      <Unknown index="2454"/>
+      <Unknown index="2455"/>
+      <Unknown index="2456"/>
+      <Unknown index="2457"/>
+      <Unknown index="2458"/>
+      <Unknown index="2459"/>
+      <Unknown index="2460"/>
+      <Unknown index="2461"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

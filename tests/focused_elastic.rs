@@ -1,9 +1,9 @@
 //! The focused vehicles on the elastic track (issue 4): the static state in the train and a
 //! cruise at low speed on a smooth track, against the rigid track.
 
-use std::path::Path;
+mod common;
 
-use heavy_haul_train::config::TrainConfig;
+use common::*;
 use heavy_haul_train::model::Model;
 use heavy_haul_train::vehicle::focus::{WHEELSET_OUTPUTS, WHEEL_OUTPUTS};
 
@@ -20,25 +20,10 @@ fn wheels(m: &Model) -> Vec<[f64; 3]> {
     out
 }
 
-/// The default formation with the elastic track laid under its focused vehicles (the
-/// formation file's `[focus]` table plus `track = "ballasted_75kg"`, written to a temporary
-/// file beside nothing else: the resources stay the repository's).
+/// The default formation's model with its focused vehicles in 3D, on the elastic track or the
+/// rigid one.
 fn model(elastic: bool) -> Model {
-    use std::sync::{Arc, OnceLock};
-    static CONFIG: OnceLock<Arc<TrainConfig>> = OnceLock::new();
-    let config = CONFIG.get_or_init(|| {
-        let resources = Path::new(env!("CARGO_MANIFEST_DIR")).join("resources");
-        let text = std::fs::read_to_string(resources.join("formations/combined_2x10kt.toml"))
-            .expect("default formation");
-        let text = text.replace("[focus]\n", "[focus]\ntrack = \"ballasted_75kg\"\n");
-        let path = std::env::temp_dir().join(format!("hht_elastic_{}.toml", std::process::id()));
-        std::fs::write(&path, text).expect("temporary formation");
-        let config = TrainConfig::load(&resources, &path).expect("formation with a track loads");
-        let _ = std::fs::remove_file(&path);
-        Arc::new(config)
-    });
-    let mut m = Model::new(config.clone());
-    m.parameters_mut().focus_enabled = true;
+    let mut m = default_model_3d();
     assert!(m.focus().unwrap().has_elastic_track());
     m.set_track_elastic(elastic);
     m.initialize(0.0);
@@ -73,10 +58,8 @@ fn static_wheel_loads_on_the_elastic_track_match_the_rigid_track() {
     assert!(worst < 0.01);
 }
 
-/// NOT YET PASSING (issue 4), hence ignored: the staggered coupling of the RK4 vehicles to the
-/// implicit track window diverges within 0.2 s, also at standstill and with the rail's step
-/// compliance in series with the Hertz spring (src/vehicle/focus.rs, "Coupling to the elastic
-/// track"). Run it with `--ignored` when working on the coupling.
+/// Named after the bug it caught (issue 4): with the trapezoidal rule in the track window the
+/// staggered coupling diverged within 0.2 s, even at standstill.
 ///
 /// A cruise at 10 m/s on the smooth track (no brakes, no irregularities) for 2 s: the elastic
 /// and the rigid track give the same wheel loads within 2 % of the static load at every
@@ -84,18 +67,21 @@ fn static_wheel_loads_on_the_elastic_track_match_the_rigid_track() {
 /// the rails keep their static deflection under the wheels within 0.5 mm as the window moves
 /// with them.
 #[test]
-#[ignore = "the vehicle–track coupling is unstable in time (issue 4)"]
-fn cruise_at_low_speed_matches_the_rigid_track() {
+fn issue_4_cruise_at_low_speed_matches_the_rigid_track() {
     let mut runs = Vec::new();
     for elastic in [false, true] {
         let mut m = model(elastic);
         m.parameters_mut().v0 = 10.0;
         m.initialize(0.0);
         let mut samples = vec![wheels(&m)];
+        let wall = std::time::Instant::now();
         for k in 0..40 {
             m.do_step(k as f64 * 0.05, 0.05).expect("step succeeds");
             samples.push(wheels(&m));
         }
+        // Printed, not asserted: speed is measured by the benchmarks.
+        let wall = wall.elapsed().as_secs_f64();
+        println!("elastic {elastic}: 2 s simulated in {wall:.2} s wall");
         runs.push(samples);
     }
     let static_load = 122_625.0;

@@ -1,23 +1,32 @@
-//! A linear structure M ü + C u̇ + K u = f with banded matrices, advanced by Newmark's average
-//! acceleration: the integrator of the elastic track window ([`super::window`]).
+//! A linear structure M ü + C u̇ + K u = f with banded matrices, advanced by Newmark's method:
+//! the integrator of the elastic track window ([`super::window`]).
 //!
 //! # Why implicit
 //!
 //! The finite-element rail has rotational degrees of freedom and short elements, whose highest
 //! frequencies (tens of kHz) would hold an explicit scheme to steps of 10⁻⁶ s. The quantities
 //! the product reports (wheel loads, Q/P, rail displacements during braking at ≤ 22 m/s) live
-//! below a few hundred Hz, so the track takes the vehicles' step (10⁻⁴ s) with the trapezoidal
-//! rule, which is unconditionally stable, conserves the energy of an undamped linear system
-//! exactly and has a period error of (ωh)²/12 (0.3 % at 100 Hz).
+//! below a few hundred Hz, so the track takes the vehicles' step (10⁻⁴ s) with Newmark's
+//! method, unconditionally stable, with γ = 0.6 (see [`GAMMA`]): second order in the
+//! frequencies that matter, a little damping where ωh ≳ 1.
 //!
 //! # Cost
 //!
 //! The system is linear and time-invariant (the window is fixed to the ground between its
-//! moves by whole sleeper bays, which keep the matrices), so S = M + (h/2) C + (h²/4) K is
+//! moves by whole sleeper bays, which keep the matrices), so S = M + γh C + βh² K is
 //! factored once (banded Cholesky). A step is one sparse product with K and C and two banded
 //! triangular solves: O(n·b) with b the half bandwidth, no allocation.
 
 use std::collections::BTreeMap;
+
+/// Newmark's γ and β: γ = 0.6 > ½ with β = (γ + ½)²/4, unconditionally stable with a slight
+/// damping of the highest frequencies (spectral radius 0.82 as ωh → ∞; damping ratio
+/// ≈ (γ − ½) ωh / 2, 0.3 % at 100 Hz and 10⁻⁴ s). Why not the trapezoidal rule (γ = ½,
+/// β = ¼), which conserves energy: the staggered coupling to the wheels (crate::vehicle::focus)
+/// feeds the contact modes at ωh ≈ 1 with a gain near one, and there the trapezoidal rule has
+/// no damping to spare.
+pub const GAMMA: f64 = 0.6;
+pub const BETA: f64 = (GAMMA + 0.5) * (GAMMA + 0.5) / 4.0;
 
 /// Accumulates the mass, damping and stiffness entries of a structure with `n` degrees of
 /// freedom (symmetric: each pair is stored once).
@@ -122,7 +131,7 @@ impl StructureBuilder {
             a: vec![0.0; n],
             rhs: vec![0.0; n],
         };
-        s.factor = s.banded(|[m, c, k]| m + 0.5 * h * c + 0.25 * h * h * k);
+        s.factor = s.banded(|[m, c, k]| m + GAMMA * h * c + BETA * h * h * k);
         banded_cholesky(&mut s.factor, n, hbw);
         s
     }
@@ -210,15 +219,16 @@ impl LinearStructure {
         band
     }
 
-    /// One Newmark (average acceleration) step of h under the load `f` (held at the step's
-    /// end value; a step mean for the track's use).
+    /// One Newmark step of h under the load `f` (held at the step's end value; a step mean
+    /// for the track's use).
     pub fn step(&mut self, f: &[f64]) {
         let (h, n) = (self.h, self.n);
-        let (hh4, h2) = (0.25 * h * h, 0.5 * h);
-        // Predictors ũ = u + h v + h²/4 a, ṽ = v + h/2 a, kept in u and v.
+        let (bh2, gh) = (BETA * h * h, GAMMA * h);
+        let (pu, pv) = ((0.5 - BETA) * h * h, (1.0 - GAMMA) * h);
+        // Predictors ũ = u + h v + (½ − β) h² a, ṽ = v + (1 − γ) h a, kept in u and v.
         for i in 0..n {
-            self.u[i] += h * self.v[i] + hh4 * self.a[i];
-            self.v[i] += h2 * self.a[i];
+            self.u[i] += h * self.v[i] + pu * self.a[i];
+            self.v[i] += pv * self.a[i];
         }
         for (i, (r, &fi)) in self.rhs.iter_mut().zip(f).enumerate() {
             let mut sum = fi;
@@ -232,8 +242,8 @@ impl LinearStructure {
         banded_solve(&self.factor, self.n, self.hbw, &mut self.rhs);
         for i in 0..n {
             let a = self.rhs[i];
-            self.u[i] += hh4 * a;
-            self.v[i] += h2 * a;
+            self.u[i] += bh2 * a;
+            self.v[i] += gh * a;
             self.a[i] = a;
         }
     }
@@ -250,7 +260,7 @@ impl LinearStructure {
     }
 
     /// The end-of-step displacement response of the load combination `shape` (dof, weight) to
-    /// a unit force of that combination held through one step: (h²/4) bᵀ S⁻¹ b [m/N]. Solves
+    /// a unit force of that combination held through one step: β h² bᵀ S⁻¹ b [m/N]. Solves
     /// with S once (allocates): for tables, not for the time loop.
     pub fn step_compliance(&self, shape: &[(usize, f64)]) -> f64 {
         let mut b = vec![0.0; self.n];
@@ -259,7 +269,7 @@ impl LinearStructure {
         }
         let rhs = b.clone();
         banded_solve(&self.factor, self.n, self.hbw, &mut b);
-        0.25 * self.h * self.h * rhs.iter().zip(&b).map(|(r, x)| r * x).sum::<f64>()
+        BETA * self.h * self.h * rhs.iter().zip(&b).map(|(r, x)| r * x).sum::<f64>()
     }
 
     /// Moves the state `by` degrees of freedom towards the start (u_i ← u_{i+by}) and puts the
@@ -375,23 +385,26 @@ mod tests {
         assert!((s.displacement()[1] - 10.0 * 50.0 / 17000.0).abs() < 1e-14);
     }
 
+    /// The scheme dissipates (γ > ½) but never adds energy: released from a static shape the
+    /// undamped chain's energy falls monotonically, and at ωh ≈ 0.05 by little (the damping
+    /// ratio (γ − ½) ωh / 2 ≈ 0.25 %: 12 % of the energy over 5 s).
     #[test]
-    fn trapezoidal_rule_conserves_the_energy_of_an_undamped_chain() {
-        let mut s = chain().build(0.05);
+    fn newmark_steps_never_add_energy_to_an_undamped_chain() {
+        let mut s = chain().build(0.005);
         s.set_static(&[10.0, -4.0]);
-        // Released from the static shape: from the first step on the acceleration satisfies
-        // the equation of motion (set_static leaves it at the loaded equilibrium's zero).
+        // From the first step on the acceleration satisfies the equation of motion
+        // (set_static leaves it at the loaded equilibrium's zero).
         let zero = [0.0; 2];
         s.step(&zero);
         let e0 = s.energy();
+        let mut last = e0;
         for _ in 0..1000 {
             s.step(&zero);
+            let e = s.energy();
+            assert!(e <= last * (1.0 + 1e-12), "energy grew: {e} > {last}");
+            last = e;
         }
-        assert!(
-            ((s.energy() - e0) / e0).abs() < 1e-12,
-            "{} vs {e0}",
-            s.energy()
-        );
+        assert!(last > 0.8 * e0 && last < e0, "{last} of {e0}");
     }
 
     #[test]

@@ -37,8 +37,8 @@
 //!
 //! # Integration
 //!
-//! Newmark's average acceleration ([`super::structure`]) at the vehicles' step; the loads are
-//! the step means of the wheel forces at the wheels' mid-step positions.
+//! Newmark's method ([`super::structure`]) at the vehicles' step; the loads are the step means
+//! of the wheel forces at the wheels' mid-step positions.
 
 use super::structure::{LinearStructure, StructureBuilder};
 use super::TrackParams;

@@ -19,22 +19,23 @@
 //!
 //! With an elastic track (`track` in the `[focus]` table, FMU parameter `track.elastic`) each
 //! group runs on its own [`TrackWindow`], which follows it by whole sleeper bays. Per fine
-//! step: the rails' vertical displacement under every wheel (at the step's middle) enters the
-//! normal contact, the Hertz spring in series with the rail's compliance within the step; the
+//! step: the rails' displacement under every wheel (at the step's middle) enters the contact,
+//! vertically as the Hertz spring in series with the rail's compliance within the step; the
 //! group takes its RK4 step; the window takes one Newmark step under the step means of the
 //! wheel forces (vertical and lateral, at the step's middle), so the rails receive the impulse
 //! the wheels received. The start is the static equilibrium of the group on its deflected
 //! window (consistent to 10⁻⁵ of the wheel loads: tests/focused_elastic.rs).
 //!
-//! **Not yet usable in time**: this staggered coupling diverges within 0.2 s (also at
-//! standstill). The rail's effective mass at the contact over one step (≈ 10 kg) against the
-//! Hertz stiffness (≈ 2×10⁹ N/m) puts the contact mode at ω h ≈ 1.3, where the rail's motion
-//! carried over from the last step's force feeds back with a gain near one. The default
-//! formation therefore lays no track. The way on (issue 4): the exact free motion of the rail
-//! (a trial step) with the compliance, or the contact condensed into the implicit step.
-//! Left out on purpose even then: the rail velocities in the creepages (the creep damper
-//! f₂₂/V against that small mass: loop gain ≈ 4 at 10 m/s) and the rails' lateral
-//! displacement in the contact geometry; the rails are loaded laterally and report rail_dy.
+//! Why this is stable: the rail's effective mass at the contact over one step is small
+//! (≈ 10 kg) against the Hertz stiffness (≈ 2×10⁹ N/m), so the contact mode sits at
+//! ω h ≈ 1.3. Lagged, it diverged within 0.2 s (even at standstill) with the trapezoidal
+//! rule; the series compliance makes the wheel see the rail's immediate give, and Newmark's
+//! γ = 0.6 damps what the staggering feeds back at ω h ≈ 1 (tests/focused_elastic.rs,
+//! named after the issue). Left out on purpose: the rails' lateral velocity in the
+//! creepages, where it is the creep damper f₂₂/V against that small mass (loop gain
+//! f₂₂ h/(V m) ≈ 4 at 10 m/s: it put 3.4 % of noise on the wheel loads of a smooth cruise).
+//! The contact tables are at the nominal gauge: the centre line follows the mean of the two
+//! heads, the gauge change (reported in rail_dy) is not resolved.
 //!
 //! # Groups
 //!
@@ -680,21 +681,25 @@ impl FocusGroup {
                 *rails = Default::default();
                 self.system.track_shift[w] = [0.0; 2];
             }
-            // The rails' vertical displacement enters the normal contact; their velocities only
-            // extrapolate it to the fine step's middle. What is left out, and why (module
-            // documentation, "Coupling to the elastic track"): the rail velocities in the
-            // creepages and the rails' lateral displacement in the contact geometry.
-            // The wheel sees the rail's free motion to the step's end plus its immediate
+            // The wheel sees the rail's free motion to the step's middle plus its immediate
             // response to the wheel's own force (the Hertz spring in series with the rail's
-            // step compliance): the coupling is implicit in the vertical direction. The free
-            // motion is the extrapolated one less the response to the last step's force, which
-            // the extrapolation carries (so a static state sees exactly its deflection).
+            // step compliance), so the vertical coupling is implicit at the contact. The free
+            // motion is the extrapolated one less the response to the last step's force,
+            // which the extrapolation carries (a static state sees exactly its deflection).
+            // The vertical rail velocity enters the lateral slip on the contact angle; the
+            // centre line follows the mean lateral motion of the two heads (track frame +y
+            // right = vehicle −y), but not its rate: in the creepages the rails' lateral
+            // velocity would be the creep damper f₂₂/V against a rail of ≈ 10 kg effective
+            // mass at this step (module documentation).
             let c = track.compliance_at(x);
             for (i, p) in points.iter().enumerate() {
                 let last = track.loads[2 * w + i].vertical;
                 rails.displacement[i] += p.vertical + ahead * p.vertical_rate - c * last;
+                rails.velocity[i] += p.vertical_rate;
                 rails.compliance[i] = c;
             }
+            let mean = |f: fn(&RailPoint) -> f64| 0.5 * (f(&points[0]) + f(&points[1]));
+            self.system.track_shift[w][0] -= mean(|p| p.lateral) + ahead * mean(|p| p.lateral_rate);
         }
         self.track = Some(track);
     }
