@@ -133,6 +133,11 @@ class ScenarioResult:
     def stop_distance(self) -> float | None:
         return float(self.distance[-1]) if self.stop_time is not None else None
 
+    @property
+    def label(self) -> str:
+        """The run as the plots' titles name it (brake input included)."""
+        return f"{self.scenario.title} — {SYNTHETIC_NOTE}, brake wave {self.wave_speed:g} m/s"
+
 
 # --------------------------------------------------------------------------------------------
 # Simulation
@@ -150,45 +155,84 @@ def scenario_parameters(scenario: Scenario) -> dict:
 
 
 @dataclass
-class _Recording:
+class Recording:
+    """What :func:`record_until_stopped` saw after every communication step."""
+
     time: np.ndarray
     train: np.ndarray  # (n_t, 2): speed, distance
-    forces: np.ndarray
+    forces: np.ndarray  # (n_t, n_couplers) N
     stop_time: float | None
     doStep_time: float
+    extra: np.ndarray | None = None  # (n_t, n_extra): the extra block's values, if any
 
 
-def _record_until_stopped(inst, curves: SyntheticBrakeCurves, settings: Settings) -> _Recording:
-    """Step an initialized instance with the curves as inputs until train.stopped or the stop
-    time; record train speed and distance and every coupler force after each step."""
-    n_v, n_c = curves.formation.n_vehicles, curves.formation.n_couplers
-    pressures = inst.real_block(vehicle_names(n_v, "bc_pressure"))
+def record_until_stopped(
+    inst,
+    set_inputs,
+    n_couplers: int,
+    step: float,
+    stop_time: float,
+    extra=None,
+    progress=None,
+) -> Recording:
+    """Step an initialized instance until train.stopped or the stop time; record train speed
+    and distance, every coupler force and (optionally) the values of the RealBlock ``extra``
+    after each step.
+
+    ``set_inputs(t)`` sets the inputs at the start of the step from t (they are held over the
+    step); ``progress(t)``, if given, is called after every step with the time reached."""
     train = inst.real_block(["train.speed", "train.distance"])
-    forces = inst.real_block(coupler_names(n_c, "force"))
+    forces = inst.real_block(coupler_names(n_couplers, "force"))
     stopped = inst.boolean_block(["train.stopped"])
 
-    n_steps = math.ceil(settings.stop_time / settings.step - 1e-9)
+    n_steps = math.ceil(stop_time / step - 1e-9)
     times = np.empty(n_steps + 1)
     train_rec = np.empty((n_steps + 1, 2))
-    force_rec = np.empty((n_steps + 1, n_c))
+    force_rec = np.empty((n_steps + 1, n_couplers))
+    extra_rec = None if extra is None else np.empty((n_steps + 1, len(extra.values)))
     times[0], train_rec[0], force_rec[0] = 0.0, train.read(), forces.read()
+    if extra is not None:
+        extra_rec[0] = extra.read()
 
-    stop_time, step_time, k = None, 0.0, 0
-    while k < n_steps and stop_time is None:
-        t = k * settings.step  # inputs held over the step at their value at its start
-        pressures.write(curves.at(t))
+    stopped_at, step_time, k = None, 0.0, 0
+    while k < n_steps and stopped_at is None:
+        t = k * step  # from k * step, not a running sum, so that the grid does not drift
+        set_inputs(t)
         started = time.perf_counter()
-        inst.do_step(settings.step, current=t)
+        inst.do_step(step, current=t)
         step_time += time.perf_counter() - started
         k += 1
-        times[k], train_rec[k], force_rec[k] = k * settings.step, train.read(), forces.read()
+        times[k], train_rec[k], force_rec[k] = k * step, train.read(), forces.read()
+        if extra is not None:
+            extra_rec[k] = extra.read()
         if stopped.read()[0]:
-            stop_time = float(times[k])
+            stopped_at = float(times[k])
+        if progress is not None:
+            progress(float(times[k]))
     end = k + 1
-    return _Recording(times[:end], train_rec[:end], force_rec[:end], stop_time, step_time)
+    return Recording(
+        times[:end],
+        train_rec[:end],
+        force_rec[:end],
+        stopped_at,
+        step_time,
+        None if extra_rec is None else extra_rec[:end],
+    )
 
 
-def _final_maxima(inst, n_couplers: int) -> tuple[np.ndarray, np.ndarray, dict]:
+def _record_until_stopped(inst, curves: SyntheticBrakeCurves, settings: Settings) -> Recording:
+    """The synthetic curves as the per-vehicle pressure inputs, recorded to standstill."""
+    pressures = inst.real_block(vehicle_names(curves.formation.n_vehicles, "bc_pressure"))
+    return record_until_stopped(
+        inst,
+        lambda t: pressures.write(curves.at(t)),
+        curves.formation.n_couplers,
+        settings.step,
+        settings.stop_time,
+    )
+
+
+def final_maxima(inst, n_couplers: int) -> tuple[np.ndarray, np.ndarray, dict]:
     """The FMU's running maxima per coupler and for the train at the end of the run."""
     max_tension = inst.real_block(coupler_names(n_couplers, "max_tension")).read().copy()
     max_compression = inst.real_block(coupler_names(n_couplers, "max_compression")).read().copy()
@@ -218,7 +262,7 @@ def run_scenario(fmu: TrainFMU, scenario: Scenario, settings: Settings) -> Scena
         )
         v0 = float(inst.get_one("v0"))
         rec = _record_until_stopped(inst, curves, settings)
-        max_tension, max_compression, train_maxima = _final_maxima(inst, fmu.n_couplers)
+        max_tension, max_compression, train_maxima = final_maxima(inst, fmu.n_couplers)
 
     result = ScenarioResult(
         scenario=scenario,
@@ -395,10 +439,6 @@ def _pyplot():
     return plt
 
 
-def _label(result: ScenarioResult) -> str:
-    return f"{result.scenario.title} — {SYNTHETIC_NOTE}, brake wave {result.wave_speed:g} m/s"
-
-
 def _mark_locomotives(ax, formation: Formation, label: bool = True) -> None:
     """Shade the couplers on both sides of each intermediate locomotive."""
     couplers = formation.intermediate_locomotive_couplers()
@@ -427,7 +467,7 @@ def plot_envelope(path: Path, result: ScenarioResult, formation: Formation) -> N
     _mark_locomotives(ax, formation)
     ax.set_xlabel("coupler index (from the head)")
     ax.set_ylabel("coupler force [kN] (tension +)")
-    ax.set_title(f"Coupler force envelope\n{_label(result)}", fontsize=10)
+    ax.set_title(f"Coupler force envelope\n{result.label}", fontsize=10)
     ax.set_xlim(1, formation.n_couplers)
     ax.grid(True, alpha=0.3)
     ax.legend()
@@ -444,7 +484,7 @@ def plot_coupler_forces(path: Path, result: ScenarioResult, couplers: list[int])
     ax.axhline(0.0, color="k", lw=0.6)
     ax.set_xlabel("time [s]")
     ax.set_ylabel("coupler force [kN] (tension +)")
-    ax.set_title(f"Coupler force histories\n{_label(result)}", fontsize=10)
+    ax.set_title(f"Coupler force histories\n{result.label}", fontsize=10)
     ax.grid(True, alpha=0.3)
     ax.legend(ncol=4, fontsize=8)
     fig.tight_layout()
@@ -472,7 +512,7 @@ def plot_speed_distance(path: Path, result: ScenarioResult) -> None:
         )
     for ax in (ax_v, ax_s):
         ax.grid(True, alpha=0.3)
-    fig.suptitle(f"Speed and distance\n{_label(result)}", fontsize=10)
+    fig.suptitle(f"Speed and distance\n{result.label}", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -491,7 +531,7 @@ def plot_brake_inputs(path: Path, result: ScenarioResult, formation: Formation, 
         ax.plot(times, curves.at(times)[:, i - 1] / 1e3, label=f"vehicle {i}")
     ax.set_xlabel("time [s]")
     ax.set_ylabel("brake cylinder pressure [kPa]")
-    ax.set_title(f"FMU inputs vehicle[i].bc_pressure\n{_label(result)}", fontsize=10)
+    ax.set_title(f"FMU inputs vehicle[i].bc_pressure\n{result.label}", fontsize=10)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
@@ -499,13 +539,21 @@ def plot_brake_inputs(path: Path, result: ScenarioResult, formation: Formation, 
     plt.close(fig)
 
 
-def plot_envelope_overlay(path: Path, envelopes: list[dict], formation: Formation, title: str):
-    """Max tension (top) and max compression (bottom) of several runs over coupler index."""
+def plot_envelope_overlay(
+    path: Path,
+    envelopes: list[dict],
+    formation: Formation,
+    title: str,
+    note: str = SYNTHETIC_NOTE,
+):
+    """Max tension (top) and max compression (bottom) of several runs over coupler index.
+
+    An envelope's legend entry is its ``label`` if it has one, else title and wave speed."""
     plt = _pyplot()
     j = np.arange(1, formation.n_couplers + 1)
     fig, (ax_t, ax_c) = plt.subplots(2, 1, figsize=(10, 8), sharex=True)
     for env in envelopes:
-        label = f"{env['title']} ({env['wave_speed']:g} m/s)"
+        label = env.get("label") or f"{env['title']} ({env['wave_speed']:g} m/s)"
         ax_t.plot(j, env["max_tension"] / 1e3, lw=1.2, label=label)
         ax_c.plot(j, env["max_compression"] / 1e3, lw=1.2, label=label)
     ax_t.set_ylabel("max tension [kN]")
@@ -516,7 +564,7 @@ def plot_envelope_overlay(path: Path, envelopes: list[dict], formation: Formatio
         ax.set_xlim(1, formation.n_couplers)
         ax.grid(True, alpha=0.3)
     ax_t.legend(fontsize=8, ncol=2)
-    fig.suptitle(f"{title}\n{SYNTHETIC_NOTE}", fontsize=10)
+    fig.suptitle(f"{title}\n{note}", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

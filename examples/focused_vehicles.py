@@ -63,9 +63,78 @@ def live_couplers(fmu: TrainFMU) -> list[int]:
     return [j for j in range(1, fmu.n_couplers + 1) if f"coupler[{j}].swing_front" in names]
 
 
+COUPLER_QUANTITIES = ("force", "swing_front", "swing_rear", "lateral_force", "vertical_force")
+
+
+class FocusProbe:
+    """Reads, after a step, the live couplers' forces and swing angles and, per focused
+    vehicle, the largest Q/P, ΔP/P̄ and |H| over its wheels, as one flat row (display units:
+    kN, deg) whose keys the plots and the CSV of this module use."""
+
+    def __init__(self, fmu: TrainFMU, inst):
+        self.focus = focus_layout(fmu)
+        self.couplers = live_couplers(fmu)
+        self._coupler_block = inst.real_block(
+            [f"coupler[{j}].{q}" for j in self.couplers for q in COUPLER_QUANTITIES]
+        )
+        self._wheels = inst.real_block(
+            [
+                f"focus[{f['k']}].wheelset[{w}].{side}.{q}"
+                for f in self.focus
+                for w in range(1, f["wheelsets"] + 1)
+                for side in ("left", "right")
+                for q in WHEEL_QUANTITIES
+            ]
+        )
+        self._lateral = inst.real_block(
+            [
+                f"focus[{f['k']}].wheelset[{w}].H"
+                for f in self.focus
+                for w in range(1, f["wheelsets"] + 1)
+            ]
+        )
+
+    def keys(self) -> list[str]:
+        keys = []
+        for j in self.couplers:
+            keys += [
+                f"c{j}_force_kN",
+                f"c{j}_swing_front_deg",
+                f"c{j}_swing_rear_deg",
+                f"c{j}_lateral_kN",
+                f"c{j}_vertical_kN",
+            ]
+        for f in self.focus:
+            v = f["vehicle"]
+            keys += [f"v{v}_QP", f"v{v}_dPP", f"v{v}_H_kN"]
+        return keys
+
+    def read(self) -> dict:
+        c = self._coupler_block.read().reshape(len(self.couplers), len(COUPLER_QUANTITIES))
+        w = self._wheels.read()
+        h = self._lateral.read()
+        row = {}
+        for i, j in enumerate(self.couplers):
+            row[f"c{j}_force_kN"] = c[i, 0] / 1e3
+            row[f"c{j}_swing_front_deg"] = np.degrees(c[i, 1])
+            row[f"c{j}_swing_rear_deg"] = np.degrees(c[i, 2])
+            row[f"c{j}_lateral_kN"] = c[i, 3] / 1e3
+            row[f"c{j}_vertical_kN"] = c[i, 4] / 1e3
+        k_w, k_h = 0, 0
+        for f in self.focus:
+            n = f["wheelsets"] * 2 * len(WHEEL_QUANTITIES)
+            block = w[k_w : k_w + n].reshape(-1, len(WHEEL_QUANTITIES))
+            row[f"v{f['vehicle']}_QP"] = float(np.max(block[:, 2]))
+            row[f"v{f['vehicle']}_dPP"] = float(np.max(block[:, 3]))
+            row[f"v{f['vehicle']}_H_kN"] = (
+                float(np.max(np.abs(h[k_h : k_h + f["wheelsets"]]))) / 1e3
+            )
+            k_w += n
+            k_h += f["wheelsets"]
+        return row
+
+
 def run(fmu: TrainFMU, wave_speed: float, step: float, stop_time: float, line: tuple[float, float]):
-    focus = focus_layout(fmu)
-    couplers = live_couplers(fmu)
     curves = SyntheticBrakeCurves(fmu.formation, wave_speed=wave_speed)
     with fmu.instance() as inst:
         inst.initialize(
@@ -77,25 +146,7 @@ def run(fmu: TrainFMU, wave_speed: float, step: float, stop_time: float, line: t
             }
         )
         pressures = inst.real_block(vehicle_names(fmu.n_vehicles, "bc_pressure"))
-        coupler_block = inst.real_block(
-            [
-                f"coupler[{j}].{q}"
-                for j in couplers
-                for q in ("force", "swing_front", "swing_rear", "lateral_force", "vertical_force")
-            ]
-        )
-        wheel_names = [
-            f"focus[{f['k']}].wheelset[{w}].{side}.{q}"
-            for f in focus
-            for w in range(1, f["wheelsets"] + 1)
-            for side in ("left", "right")
-            for q in WHEEL_QUANTITIES
-        ]
-        h_names = [
-            f"focus[{f['k']}].wheelset[{w}].H" for f in focus for w in range(1, f["wheelsets"] + 1)
-        ]
-        wheels = inst.real_block(wheel_names)
-        lateral = inst.real_block(h_names)
+        probe = FocusProbe(fmu, inst)
         train = inst.real_block(["train.speed"])
         stopped = inst.boolean_block(["train.stopped"])
         rows = []
@@ -104,31 +155,14 @@ def run(fmu: TrainFMU, wave_speed: float, step: float, stop_time: float, line: t
             pressures.write(curves.at(t))
             inst.do_step(step, current=t)
             t += step
-            c = coupler_block.read().reshape(len(couplers), 5)
-            w = wheels.read()
-            h = lateral.read()
             row = {"time": t, "speed": train.read()[0]}
-            for i, j in enumerate(couplers):
-                row[f"c{j}_force_kN"] = c[i, 0] / 1e3
-                row[f"c{j}_swing_front_deg"] = np.degrees(c[i, 1])
-                row[f"c{j}_swing_rear_deg"] = np.degrees(c[i, 2])
-                row[f"c{j}_lateral_kN"] = c[i, 3] / 1e3
-                row[f"c{j}_vertical_kN"] = c[i, 4] / 1e3
-            k_w, k_h = 0, 0
-            for f in focus:
-                n = f["wheelsets"] * 2 * len(WHEEL_QUANTITIES)
-                block = w[k_w : k_w + n].reshape(-1, len(WHEEL_QUANTITIES))
-                row[f"v{f['vehicle']}_QP"] = float(np.max(block[:, 2]))
-                row[f"v{f['vehicle']}_dPP"] = float(np.max(block[:, 3]))
-                row[f"v{f['vehicle']}_H_kN"] = float(np.max(np.abs(h[k_h : k_h + f["wheelsets"]]))) / 1e3
-                k_w += n
-                k_h += f["wheelsets"]
+            row.update(probe.read())
             rows.append(row)
             if stopped.read()[0]:
                 break
         wall = time.perf_counter() - started
         maxima = inst.get(["train.max_QP", "train.max_dPP"])
-    return focus, couplers, rows, wall, maxima
+    return probe.focus, probe.couplers, rows, wall, maxima
 
 
 def write_csv(path: Path, rows: list[dict]) -> None:
