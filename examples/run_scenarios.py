@@ -977,6 +977,18 @@ def reference_record(result: RunResult, formation: Formation) -> dict:
     }
 
 
+REFERENCE_COLUMNS = (
+    "scenario",
+    "title",
+    "formation",
+    "peak_tension_kN",
+    "tension_coupler",
+    "peak_compression_kN",
+    "compression_coupler",
+    "stopping_distance_m",
+    "stopping_time_s",
+)
+
 REFERENCE_README = """# Reference results (generated — do not edit by hand)
 
 Emergency braking of the 2x10^4 t combined train from 80 km/h on the six line conditions of
@@ -986,8 +998,8 @@ MODEL.md §10, as given by the scenario files named in each `<scenario>.json`.
 Each `<scenario>.json` pins: stopping time and distance, the train's peak tension and compression
 with their coupler, the max tension/compression envelope of every coupler, and time series of
 speed, distance and a few coupler forces (the middle locomotive's, the end couplers, the peak
-couplers) sampled every {interval} s. `summary.csv` / `summary.md` list the headline numbers;
-the PNG files are the figures of these runs. fmu-build packages this folder into the FMU's
+couplers) sampled every {interval} s. `summary.md` lists the headline numbers (`summary.tsv`
+the same for fmu-build's documentation page); the PNG files are figures of these runs. fmu-build packages this folder into the FMU's
 `extra/reference/`, and `tests/python/test_reference.py` reruns the scenarios on the built FMU
 and holds them to these files.
 
@@ -1010,14 +1022,35 @@ def write_reference(cache: FmuCache, folder: Path, set_path: Path) -> None:
         old.unlink()
     figures = folder / "runs"
     outcomes = run_all(sets, cache, figures, keep_results=True)
+    tsv = ["\t".join(REFERENCE_COLUMNS)]
     for scenario, o in zip(scenarios, outcomes):
         record = reference_record(o["result"], o["formation"])
         (folder / f"{scenario.name}.json").write_text(json.dumps(record, indent=1) + "\n")
+        stopped = record["stopping_time_s"] is not None
+        cells = [
+            scenario.name,
+            scenario.title,
+            o["formation_name"],
+            f"{record['peak_tension_N'] / 1e3:.1f}",
+            str(record["peak_tension_coupler"]),
+            f"{record['peak_compression_N'] / 1e3:.1f}",
+            str(record["peak_compression_coupler"]),
+            f"{record['stopping_distance_m']:.1f}" if stopped else "not stopped",
+            f"{record['stopping_time_s']:.2f}" if stopped else "not stopped",
+        ]
+        tsv.append("\t".join(c.replace("\t", " ") for c in cells))
+    # For fmu-build's documentation page (fmu-build/src/doc.rs reads exactly these columns).
+    (folder / "summary.tsv").write_text("\n".join(tsv) + "\n", encoding="utf-8")
+    md = ["| " + " | ".join(REFERENCE_COLUMNS) + " |", "|" + "---|" * len(REFERENCE_COLUMNS)]
+    md += ["| " + line.replace("\t", " | ") + " |" for line in tsv[1:]]
+    (folder / "summary.md").write_text(
+        "# Reference results: summary\n\nSYNTHETIC brake curves (MODEL.md §10), focus off; "
+        "compression as a positive magnitude.\n\n" + "\n".join(md) + "\n",
+        encoding="utf-8",
+    )
     # Keep only the figures and tables worth shipping in the FMU.
     keep = {
         figures / "envelopes.png": folder / "envelopes_line_conditions.png",
-        figures / "summary.csv": folder / "summary.csv",
-        figures / "summary.md": folder / "summary.md",
         figures / "level" / "middle_locomotive.png": folder / "level_middle_locomotive.png",
         figures / "level" / "profile_positions.png": folder / "level_profile_positions.png",
         figures / "convex" / "profile_positions.png": folder / "convex_profile_positions.png",

@@ -357,8 +357,120 @@ fn formation_text(config: &TrainConfig) -> String {
         .join(" + ")
 }
 
-/// The whole page.
-pub fn index_html(table: &VariableTable, config: &TrainConfig, guid: &str) -> String {
+/// The summary of the reference results that fmu-build ships (`reference/summary.tsv`, written
+/// by `examples/run_scenarios.py --write-reference`): tab-separated, a header line, one row per
+/// scenario with the columns of [`REFERENCE_COLUMNS`].
+pub const REFERENCE_SUMMARY: &str = "summary.tsv";
+const REFERENCE_COLUMNS: [&str; 9] = [
+    "scenario",
+    "title",
+    "formation",
+    "peak_tension_kN",
+    "tension_coupler",
+    "peak_compression_kN",
+    "compression_coupler",
+    "stopping_distance_m",
+    "stopping_time_s",
+];
+
+/// The reference results as the documentation lists them.
+pub struct Reference {
+    /// The formation every reference run used.
+    pub formation: String,
+    /// One row per scenario, the cells in the order of [`REFERENCE_COLUMNS`].
+    pub rows: Vec<Vec<String>>,
+    /// The figures (PNG files, relative to the reference folder), sorted.
+    pub figures: Vec<String>,
+}
+
+impl Reference {
+    /// Reads the summary text; `files` are the reference folder's files (relative, full path).
+    pub fn parse(text: &str, files: &[(String, std::path::PathBuf)]) -> Result<Reference, String> {
+        let mut lines = text.lines().filter(|l| !l.trim().is_empty());
+        let header: Vec<&str> = lines.next().ok_or("empty")?.split('\t').collect();
+        if header != REFERENCE_COLUMNS {
+            return Err(format!(
+                "header {header:?} is not the expected {REFERENCE_COLUMNS:?}"
+            ));
+        }
+        let rows: Vec<Vec<String>> = lines
+            .map(|l| l.split('\t').map(str::to_string).collect::<Vec<_>>())
+            .collect();
+        if rows.is_empty() {
+            return Err("no scenario rows".into());
+        }
+        if let Some(bad) = rows.iter().find(|r| r.len() != REFERENCE_COLUMNS.len()) {
+            return Err(format!(
+                "row {bad:?} has not {} cells",
+                REFERENCE_COLUMNS.len()
+            ));
+        }
+        let formation = rows[0][2].clone();
+        if let Some(other) = rows.iter().find(|r| r[2] != formation) {
+            return Err(format!(
+                "rows of two formations ('{formation}', '{}')",
+                other[2]
+            ));
+        }
+        let figures = files
+            .iter()
+            .map(|(rel, _)| rel.clone())
+            .filter(|rel| rel.ends_with(".png"))
+            .collect();
+        Ok(Reference {
+            formation,
+            rows,
+            figures,
+        })
+    }
+}
+
+/// The "Reference results" section: the headline numbers and the figures of `extra/reference/`.
+fn reference_section(r: &Reference) -> String {
+    let mut h = String::from(
+        r#"<h2>Reference results</h2>
+<p>Emergency braking from 80 km/h on the six line conditions of the source paper, longitudinal model
+only (focused vehicles off), driven by the <b>synthetic</b> brake-cylinder curves of the project's examples
+(brake wave 250 m/s, radio delay 0.5 s of the middle locomotive; not measured curves). The full results —
+the envelope of every coupler, stopping time and distance, time series of speed, distance and the middle
+locomotive's couplers — are in <code>extra/reference/&lt;scenario&gt;.json</code>; the project's regression
+test reruns the scenarios on this FMU and holds them to these files. Compression as a positive magnitude;
+coupler <i>j</i> joins vehicles <i>j</i> and <i>j</i>+1.</p>
+<table>
+<tr><th>scenario</th><th>line condition</th><th>peak tension [kN]</th><th>at coupler</th><th>peak compression [kN]</th><th>at coupler</th><th>stopping distance [m]</th><th>stopping time [s]</th></tr>
+"#,
+    );
+    for row in &r.rows {
+        h.push_str("<tr>");
+        for (i, cell) in row.iter().enumerate() {
+            if i != 2 {
+                write!(h, "<td>{}</td>", esc(cell)).unwrap();
+            }
+        }
+        h.push_str("</tr>\n");
+    }
+    h.push_str("</table>\n");
+    if !r.figures.is_empty() {
+        h.push_str("<p>Figures (files in <code>extra/reference/</code>):</p>\n");
+        for f in &r.figures {
+            write!(
+                h,
+                "<figure><img src=\"../extra/reference/{f}\" alt=\"{f}\" style=\"max-width: 100%\"><figcaption><code>{f}</code></figcaption></figure>\n",
+                f = esc(f)
+            )
+            .unwrap();
+        }
+    }
+    h
+}
+
+/// The whole page; `reference`, if given, adds the section of the shipped reference results.
+pub fn index_html(
+    table: &VariableTable,
+    config: &TrainConfig,
+    guid: &str,
+    reference: Option<&Reference>,
+) -> String {
     let mut h = String::new();
     let f = &config.formation;
     let mass: f64 = config.vehicles.iter().map(|v| v.mass).sum();
@@ -463,6 +575,10 @@ values are refused with fmi2Error and a log message naming the variable.</p>
     variables_table(&mut h, "Inputs (held constant over each communication step; never set inputs keep their start values)", &by(Causality::Input));
     variables_table(&mut h, "Outputs", &by(Causality::Output));
 
+    if let Some(r) = reference {
+        h.push_str(&reference_section(r));
+    }
+
     write!(
         h,
         r#"<h2>Using the FMU</h2>
@@ -487,6 +603,27 @@ logStatusDiscard, logStatusError, logStatusFatal, logCalls, logAll; error messag
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn reference_summary_is_read_and_listed() {
+        let header = REFERENCE_COLUMNS.join("\t");
+        let text = format!(
+            "{header}\nlevel\tLevel track\tcombined\t263.6\t107\t356.4\t169\t750.4\t59.6\n"
+        );
+        let files = vec![
+            ("level.json".to_string(), std::path::PathBuf::new()),
+            ("envelopes.png".to_string(), std::path::PathBuf::new()),
+        ];
+        let r = Reference::parse(&text, &files).unwrap();
+        assert_eq!(r.formation, "combined");
+        assert_eq!(r.figures, vec!["envelopes.png".to_string()]);
+        let html = reference_section(&r);
+        assert!(html.contains("<td>356.4</td><td>169</td>"));
+        assert!(html.contains("../extra/reference/envelopes.png"));
+        assert!(Reference::parse("scenario\ttitle\n", &files).is_err());
+        let two = format!("{text}convex\tConvex\tother\t1\t1\t1\t1\t1\t1\n");
+        assert!(Reference::parse(&two, &files).is_err());
+    }
 
     #[test]
     fn names_split_into_patterns() {

@@ -10,8 +10,9 @@
 //! the FMU's `resources/` (the repository's `resources/` tree plus the formation as
 //! `resources/formation.toml`), load the train from the staged resources exactly as
 //! fmi2Instantiate will, generate modelDescription.xml and documentation/index.html from the
-//! variable table, and zip everything (deflate, forward slashes, fixed timestamps so that the
-//! same sources give the same archive).
+//! variable table, add the reference results of the shipped scenarios (`reference/` →
+//! `extra/reference/`, for their formation only), and zip everything (deflate, forward
+//! slashes, fixed timestamps so that the same sources give the same archive).
 //!
 //! Portability of the binary: `-C link-arg=-static-libgcc` was tried and changes nothing —
 //! with `panic = "unwind"` (needed so that the FMI glue can catch panics) Rust's unwinder links
@@ -217,6 +218,40 @@ fn stage_resources(root: &Path, formation: &Path, staging: &Path) -> Result<(), 
     Ok(())
 }
 
+/// The reference results of the shipped scenarios (`reference/`, written by
+/// `examples/run_scenarios.py --write-reference`) if they were computed for this formation:
+/// an FMU of another formation ships none rather than another train's numbers.
+fn reference_for(root: &Path, formation: &str) -> Result<Option<doc::Reference>, String> {
+    let dir = root.join(REFERENCE_DIR);
+    let summary = dir.join(doc::REFERENCE_SUMMARY);
+    if !summary.is_file() {
+        return Ok(None);
+    }
+    let text = fs::read_to_string(&summary)
+        .map_err(|e| format!("cannot read {}: {e}", summary.display()))?;
+    let reference = doc::Reference::parse(&text, &files_under(&dir)?)
+        .map_err(|e| format!("{}: {e}", summary.display()))?;
+    Ok((reference.formation == formation).then_some(reference))
+}
+
+/// `reference/` as `extra/reference/` of the FMU (FMI 2.0's folder for files the FMU itself
+/// does not read).
+fn reference_entries(root: &Path) -> Result<Vec<Entry>, String> {
+    files_under(&root.join(REFERENCE_DIR))?
+        .into_iter()
+        .map(|(rel, full)| {
+            Ok(Entry {
+                name: format!("extra/{REFERENCE_DIR}/{rel}"),
+                bytes: fs::read(&full).map_err(|e| e.to_string())?,
+                executable: false,
+            })
+        })
+        .collect()
+}
+
+/// The folder of the reference results, in the repository and below the FMU's `extra/`.
+const REFERENCE_DIR: &str = "reference";
+
 struct Entry {
     name: String,
     bytes: Vec<u8>,
@@ -268,7 +303,8 @@ fn build(args: &Args) -> Result<(), String> {
     let (config, _, table) = load(&staging, &staging.join(FMU_FORMATION_FILE))?;
     let xml = model_description::model_description(&table, &config);
     let guid = model_description::guid(&table, &config);
-    let html = doc::index_html(&table, &config, &guid);
+    let reference = reference_for(&root, &config.formation.name)?;
+    let html = doc::index_html(&table, &config, &guid, reference.as_ref());
 
     let mut entries = vec![
         Entry {
@@ -288,6 +324,9 @@ fn build(args: &Args) -> Result<(), String> {
             bytes: fs::read(&full).map_err(|e| e.to_string())?,
             executable: false,
         });
+    }
+    if reference.is_some() {
+        entries.extend(reference_entries(&root)?);
     }
     entries.push(Entry {
         name: "documentation/index.html".into(),
