@@ -47,6 +47,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+from fmpy.fmi1 import FMICallException  # noqa: E402
 from hht_fmu import DEFAULT_FMU, TrainFMU, coupler_names, vehicle_names  # noqa: E402
 from synthetic_brake import (  # noqa: E402
     DEFAULT_RADIO_DELAY,
@@ -164,6 +165,7 @@ class Recording:
     stop_time: float | None
     doStep_time: float
     extra: np.ndarray | None = None  # (n_t, n_extra): the extra block's values, if any
+    failure: str | None = None  # why the FMU refused a step (keep_going only), else None
 
 
 def record_until_stopped(
@@ -174,6 +176,7 @@ def record_until_stopped(
     stop_time: float,
     extra=None,
     progress=None,
+    keep_going: bool = False,
 ) -> Recording:
     """Step an initialized instance until train.stopped or the stop time; record train speed
     and distance, every coupler force and (optionally) the values of the RealBlock ``extra``
@@ -194,12 +197,21 @@ def record_until_stopped(
     if extra is not None:
         extra_rec[0] = extra.read()
 
-    stopped_at, step_time, k = None, 0.0, 0
+    stopped_at, step_time, k, failure = None, 0.0, 0, None
     while k < n_steps and stopped_at is None:
         t = k * step  # from k * step, not a running sum, so that the grid does not drift
         set_inputs(t)
         started = time.perf_counter()
-        inst.do_step(step, current=t)
+        try:
+            inst.do_step(step, current=t)
+        except FMICallException as err:
+            if not keep_going:
+                raise
+            messages = [r.message for r in inst.log if r.status >= 2]
+            failure = f"step from t = {t:.3f} s refused ({err})" + (
+                f": {messages[-1]}" if messages else ""
+            )
+            break
         step_time += time.perf_counter() - started
         k += 1
         times[k], train_rec[k], force_rec[k] = k * step, train.read(), forces.read()
@@ -217,6 +229,7 @@ def record_until_stopped(
         stopped_at,
         step_time,
         None if extra_rec is None else extra_rec[:end],
+        failure,
     )
 
 

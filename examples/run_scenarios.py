@@ -170,10 +170,11 @@ class RunResult(ScenarioResult):
     focus_layout: list[dict] = field(default_factory=list)
     live_couplers: list[int] = field(default_factory=list)
     focus_maxima: dict = field(default_factory=dict)
+    failure: str | None = None  # the FMU refused a step: its message (results end there)
 
     @property
     def label(self) -> str:
-        return f"{self.spec.title} — {self.spec.brake.describe()}"
+        return f"{self.spec.title}\n{self.spec.brake.describe()}"
 
     def focus_series(self, key: str) -> np.ndarray:
         return self.focus_values[:, self.focus_keys.index(key)]
@@ -335,6 +336,7 @@ def run_scenario(fmu: TrainFMU, scenario: Scenario, progress=None) -> RunResult:
             scenario.stop_time,
             extra=extra,
             progress=progress,
+            keep_going=True,
         )
         max_tension, max_compression, train_maxima = final_maxima(inst, fmu.n_couplers)
         positions_end = inst.real_block(x_names).read().copy()
@@ -378,6 +380,7 @@ def run_scenario(fmu: TrainFMU, scenario: Scenario, progress=None) -> RunResult:
         focus_layout=layout,
         live_couplers=live,
         focus_maxima=focus_maxima,
+        failure=rec.failure,
     )
     result.checks = consistency_checks(result)
     return result
@@ -508,6 +511,7 @@ def summary_row(result: RunResult, formation: Formation) -> dict:
         "stopping time [s]": result.stop_time,
         "simulated [s]": float(result.time[-1]),
         "wall [s]": result.wall_time,
+        "FMU refused a step": "" if result.failure is None else f"at {result.time[-1]:.2f} s",
     }
     for v, p in focus_peaks(result).items():
         row[f"v{v} max Q/P"] = p["QP"]
@@ -785,6 +789,7 @@ def write_outputs(result: RunResult, formation: Formation, out: Path) -> dict:
         "recorded_couplers": couplers,
         "wall_time_s": result.wall_time,
         "consistency_findings": result.checks,
+        "failure": result.failure,
     }
     (out / "scenario.json").write_text(json.dumps(metadata, indent=2, default=str) + "\n")
     if spec.plots:
@@ -825,11 +830,12 @@ def run_job(job: Job) -> dict:
     progress = Progress(job.label, job.scenario.stop_time, job.live)
     result = run_scenario(fmu, job.scenario, progress)
     row = write_outputs(result, fmu.formation, job.out)
-    stop = (
-        f"stopped at {result.stop_time:.2f} s after {result.stop_distance:.1f} m"
-        if result.stop_time is not None
-        else f"NOT stopped by {result.time[-1]:.1f} s"
-    )
+    if result.failure is not None:
+        stop = f"FAILED, {result.failure}; results up to t = {result.time[-1]:.2f} s"
+    elif result.stop_time is not None:
+        stop = f"stopped at {result.stop_time:.2f} s after {result.stop_distance:.1f} m"
+    else:
+        stop = f"NOT stopped by {result.time[-1]:.1f} s"
     tm = result.train_maxima
     progress.done(
         f"{stop}; peak tension {tm['train.max_tension'] / 1e3:.0f} kN (coupler "
@@ -851,6 +857,7 @@ def run_job(job: Job) -> dict:
         },
         "result": result if job.keep_result else None,
         "findings": [f"{job.scenario.name}: {c}" for c in result.checks],
+        "failure": result.failure,
     }
 
 
@@ -922,6 +929,9 @@ def run_all(
             )
     table = write_summary([o["row"] for o in outcomes], out, SUMMARY_NOTE)
     print(f"\nSummary:\n{table}\n\nwrote {out / 'summary.csv'} and {out / 'summary.md'}")
+    for job, o in zip(jobs, outcomes):
+        if o["failure"] is not None:
+            print(f"\nFAILED {job.scenario.name} ({job.scenario.path}): {o['failure']}")
     findings = [f for o in outcomes for f in o["findings"]]
     if findings:
         print("\nFMU consistency findings:")
@@ -1022,6 +1032,9 @@ def write_reference(cache: FmuCache, folder: Path, set_path: Path) -> None:
         old.unlink()
     figures = folder / "runs"
     outcomes = run_all(sets, cache, figures, keep_results=True)
+    failed = [o["row"]["scenario"] for o in outcomes if o["failure"] is not None]
+    if failed:
+        raise RuntimeError(f"no reference written: the FMU refused a step in {failed}")
     tsv = ["\t".join(REFERENCE_COLUMNS)]
     for scenario, o in zip(scenarios, outcomes):
         record = reference_record(o["result"], o["formation"])
@@ -1111,7 +1124,9 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{n} scenarios checked")
             return 0
         print(f"Running {n} scenarios -> {args.out}")
-        run_all(sets, cache, args.out, max(1, args.jobs))
+        outcomes = run_all(sets, cache, args.out, max(1, args.jobs))
+        if any(o["failure"] is not None for o in outcomes):
+            return 1
     except ScenarioError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2

@@ -1,0 +1,197 @@
+"""The scenario runner (examples/run_scenarios.py, examples/scenario_file.py): every shipped
+scenario file reads; bad files fail with the file, field and value named; short runs of a
+scenario, a sweep and a station-CSV input write their results. Runs are a few simulated
+seconds with the focus off, so the whole module takes seconds."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import run_scenarios
+from run_scenarios import FmuCache, profile_height, run_scenario
+from scenario_file import ROOT, ScenarioError, load_any, load_scenario
+
+SCENARIOS = ROOT / "scenarios"
+LEVEL = SCENARIOS / "line_conditions" / "level.toml"
+
+
+def _write(path: Path, text: str) -> Path:
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def test_every_shipped_scenario_and_set_reads():
+    files = sorted(SCENARIOS.rglob("*.toml"))
+    assert len(files) >= 15
+    names = []
+    for f in files:
+        for s in load_any(f):
+            names += [sc.name for sc in s.scenarios]
+    for required in ("level", "convex", "concave", "ramp_up_4", "ramp_down_4", "ramp_down_12",
+                     "level_slow_wave", "unit_1x10kt", "empty_wagons"):
+        assert required in names
+
+
+@pytest.mark.parametrize(
+    "body, field, fragment",
+    [
+        ('[line]\ngrade_befor_permille = 4.0\n', "line.grade_befor_permille", "unknown field"),
+        ('[line]\ngrade_before_permille = "4"\n', "line.grade_before_permille", "a number"),
+        ('[line]\ngrade_before_permille = 80.0\n', "line.grade_before_permille", "±50"),
+        ('[brake]\nwave_speed_m_s = -250.0\n', "brake.wave_speed_m_s", "positive"),
+        ('[brake]\ninput = "measured"\n', "brake.input", "'synthetic' or 'stations'"),
+        ('[brake]\ninput = "stations"\n', "brake.csv", "required"),
+        ('[brake]\ninput = "stations"\ncsv = "x.csv"\nwave_speed_m_s = 70.0\n',
+         "brake.wave_speed_m_s", "synthetic"),
+        ('formation = "triple_30kt"\n', "formation", "no such formation"),
+        ('[focus]\nenabled = 1\n', "focus.enabled", "true or false"),
+        ('[output]\ncouplers = [0, 5]\n', "output.couplers", "coupler indices"),
+        ('[run]\nstop_time_s = 1.0\ncommunication_step_s = 2.0\n', "run.communication_step_s",
+         "exceeds"),
+        ('[parameters]\n"brake.source" = 2\n', "parameters.brake.source", "chosen by the runner"),
+        ('[train]\ninitial_speed_kmh = 80.0\n[parameters]\nv0 = 10.0\n', "parameters.v0",
+         "set already"),
+        ('colour = "red"\n', "colour", "unknown field"),
+    ],
+)
+def test_bad_scenario_files_name_file_field_and_value(tmp_path, body, field, fragment):
+    path = _write(tmp_path / "bad.toml", body)
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(path)
+    message = str(info.value)
+    assert str(path) in message
+    assert f"field '{field}'" in message
+    assert fragment in message
+
+
+def test_not_toml_is_reported_with_the_file(tmp_path):
+    path = _write(tmp_path / "broken.toml", "[line\n")
+    with pytest.raises(ScenarioError, match="broken.toml: not valid TOML"):
+        load_scenario(path)
+
+
+def test_bad_station_csv_is_reported(tmp_path):
+    _write(tmp_path / "p.csv", "time_s,vehicle_36_kPa,vehicle_1_kPa\n0,0,0\n1,100,100\n")
+    path = _write(tmp_path / "s.toml", '[brake]\ninput = "stations"\ncsv = "p.csv"\n')
+    with pytest.raises(ScenarioError, match=r"field 'brake.csv'.*must increase along the train"):
+        load_scenario(path)
+    _write(tmp_path / "p.csv", "time_s,vehicle_1_kPa\n0,0\n0,100\n")
+    with pytest.raises(ScenarioError, match="time_s must increase"):
+        load_scenario(path)
+
+
+def test_a_sweep_makes_one_variant_per_value_and_names_a_bad_one(tmp_path):
+    base = _write(tmp_path / "base.toml", LEVEL.read_text())
+    sweep = _write(
+        tmp_path / "vf.toml",
+        '[set]\nbase = "base.toml"\nvary = "coupler.switching_speed_m_s"\nvalues = [0.01, 0.05]\n',
+    )
+    (s,) = load_any(sweep)
+    assert [sc.name for sc in s.scenarios] == ["vf_0p01", "vf_0p05"]
+    assert [sc.parameters["coupler.switching_speed"] for sc in s.scenarios] == [0.01, 0.05]
+    assert s.scenarios[0].parameter_fields["coupler.switching_speed"] == (
+        "coupler.switching_speed_m_s"
+    )
+    _write(sweep, '[set]\nbase = "base.toml"\nvary = "brake.wave_speed_m_s"\nvalues = [70, -1]\n')
+    with pytest.raises(ScenarioError, match=r"vf.toml: field 'set.values' = -1.*wave_speed"):
+        load_any(sweep)
+    assert base.is_file()
+
+
+def test_values_outside_the_fmus_range_name_the_scenario_field(fmu, tmp_path):
+    path = _write(tmp_path / "slack.toml", "[coupler]\nslack_mm = 500.0\n")
+    with pytest.raises(ScenarioError) as info:
+        run_scenario(fmu, load_scenario(path))
+    message = str(info.value)
+    assert "field 'coupler.slack_mm' = 500.0" in message and "coupler.slack" in message
+
+
+def test_station_curves_interpolate_in_time_and_hold_after_the_last_row(tmp_path):
+    _write(tmp_path / "p.csv", "# a comment\ntime_s,vehicle_1_kPa,vehicle_9_kPa\n0,0,0\n2,100,50\n")
+    path = _write(tmp_path / "s.toml", '[brake]\ninput = "stations"\ncsv = "p.csv"\n')
+    brake = load_scenario(path).brake
+    assert brake.vehicles == (1, 9)
+    np.testing.assert_allclose(brake.at(1.0), [50e3, 25e3])
+    np.testing.assert_allclose(brake.at(7.0), [100e3, 50e3])
+
+
+def test_profile_height_is_the_parabola_of_model_md_section_5():
+    profile = {
+        "profile.grade_before": 0.004,
+        "profile.grade_after": -0.004,
+        "profile.change_point": -1000.0,
+        "profile.vertical_curve_radius": 10_000.0,
+    }
+    start = -1040.0  # L_ta = R * 8 permille / 2000 = 40 m before the change point
+    for x in (0.0, 5.0, 40.0, 80.0):
+        tangent = 0.004 * (start + x + 1000.0)
+        assert profile_height(profile, start + x) - tangent == pytest.approx(-x * x / 2e4, abs=1e-12)
+    s = np.array([-1100.0, -1020.0, -900.0])
+    slope = (profile_height(profile, s + 1e-4) - profile_height(profile, s - 1e-4)) / 2e-4
+    np.testing.assert_allclose(slope, [0.004, 0.002, -0.004], atol=1e-7)
+
+
+def _short(tmp_path: Path, source: Path, name: str, stop: float = 3.0) -> Path:
+    text = source.read_text().replace("stop_time_s = 150.0", f"stop_time_s = {stop}")
+    assert f"stop_time_s = {stop}" in text
+    return _write(tmp_path / f"{name}.toml", text.replace('csv = "', f'csv = "{source.parent}/'))
+
+
+def test_the_runner_writes_results_of_a_scenario_a_sweep_and_a_station_input(
+    fmu_path, tmp_path, capsys
+):
+    level = _short(tmp_path, LEVEL, "short_level")
+    stations = _short(tmp_path, SCENARIOS / "measured_example" / "level_stations.toml",
+                      "short_stations")
+    _write(
+        tmp_path / "delay.toml",
+        '[set]\nbase = "short_level.toml"\nvary = "brake.radio_delay_s"\nvalues = [0.0, 2.0]\n'
+        'label = "radio delay [s]"\n',
+    )
+    out = tmp_path / "out"
+    code = run_scenarios.main(
+        [str(level), str(stations), str(tmp_path / "delay.toml"), "--out", str(out),
+         "--fmu", str(fmu_path), "--no-build"]
+    )
+    assert code == 0
+    printed = capsys.readouterr().out
+    assert "short_level" in printed and "simulated in" in printed
+
+    for folder in (out / "short_level", out / "short_stations", out / "delay" / "delay_2"):
+        for name in ("timeseries.csv", "envelope.csv", "positions.csv", "scenario.json",
+                     "envelope.png", "middle_locomotive.png", "profile_positions.png"):
+            assert (folder / name).stat().st_size > 0, folder / name
+    meta = json.loads((out / "short_stations" / "scenario.json").read_text())
+    assert meta["fmu_parameters"]["brake.source"] == 2
+    assert meta["fmu_parameters"]["brake.station[2].vehicle"] == 36
+    with (out / "short_level" / "timeseries.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    assert float(rows[-1]["time_s"]) == pytest.approx(3.0)
+    assert float(rows[-1]["speed_kmh"]) < 80.0  # the brakes act within 3 s
+
+    with (out / "delay" / "sweep.csv").open() as f:
+        sweep = list(csv.DictReader(f))
+    assert [float(r["value"]) for r in sweep] == [0.0, 2.0]
+    assert (out / "delay" / "sweep.png").stat().st_size > 0
+    with (out / "summary.csv").open() as f:
+        summary = list(csv.DictReader(f))
+    assert [r["scenario"] for r in summary] == ["short_level", "short_stations", "delay_0",
+                                                "delay_2"]
+    # Within 3 s a 2 s later middle locomotive leaves the rear half unbraked for longer: the
+    # runs differ, i.e. the swept field reaches the FMU.
+    assert summary[2]["peak compression [kN]"] != summary[3]["peak compression [kN]"]
+    assert (out / "envelopes.png").stat().st_size > 0
+
+
+def test_a_formation_other_than_the_fmus_gets_its_own_cached_fmu(fmu_path, tmp_path):
+    cache = FmuCache(fmu_path, build=False)
+    assert cache.path_for(ROOT / "resources" / "formations" / "combined_2x10kt.toml") == fmu_path
+    with pytest.raises(FileNotFoundError, match="--no-build"):
+        FmuCache(tmp_path / "HeavyHaulTrain.fmu", build=False).path_for(
+            ROOT / "resources" / "formations" / "unit_1x10kt.toml"
+        )
