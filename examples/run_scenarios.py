@@ -15,7 +15,8 @@ a folder of them, and writes plain CSV results and PNG plots below ``--out``:
 * ``summary.csv`` / ``summary.md`` – one row per scenario: peak tension and compression with
   the coupler index, stopping distance and time, the peak Q/P, ΔP/P̄, H per focused vehicle;
 * per sweep set ``<set>/sweep.csv`` and ``<set>/sweep.png`` (peak forces, and Q/P where the
-  focus is on, against the varied value); ``envelopes.png`` over all runs of one formation.
+  focus is on, against the varied value) and ``<set>/envelopes.png``; ``envelopes.png`` over
+  the other runs of one formation.
 
 The FMU for a scenario's formation is the one given by ``--fmu`` when that FMU holds the same
 formation file; otherwise one is built with fmu-build into ``<fmu dir>/formations/`` and reused
@@ -623,7 +624,8 @@ def plot_profile_positions(path: Path, result: RunResult, formation: Formation) 
     if result.stop_time is not None:
         when += f" (t = {result.stop_time:.1f} s, {result.stop_distance:.0f} m run)"
     fig, axes = plt.subplots(2, 1, figsize=(11, 6.5), sharex=True, sharey=True)
-    for ax, x, text, colour in ((axes[0], x0, "t = 0", "tab:blue"), (axes[1], x1, when, "tab:orange")):
+    panels = ((axes[0], x0, "t = 0", "tab:blue"), (axes[1], x1, when, "tab:orange"))
+    for ax, x, text, colour in panels:
         ax.plot(s, rail, color="0.3", lw=1.0)
         for i in range(len(x)):
             # A small gap at each end keeps neighbouring vehicles apart in the drawing.
@@ -912,11 +914,25 @@ def run_all(
             writer.writeheader()
             writer.writerows(rows)
         plot_sweep(folder / "sweep.png", s, rows)
-        print(f"  sweep {s.name}: wrote {folder / 'sweep.csv'} and sweep.png")
+        variants = [by_name[scenario.name] for scenario in s.scenarios]
+        plot_envelope_overlay(
+            folder / "envelopes.png",
+            [
+                {**o["envelope"], "label": f"{s.vary} = {scenario.sweep_value:g}"}
+                for scenario, o in zip(s.scenarios, variants)
+            ],
+            variants[0]["formation"],
+            f"Coupler force envelopes: {s.title}",
+            note="brake inputs as named in the base scenario (synthetic unless measured)",
+        )
+        print(f"  sweep {s.name}: wrote {folder / 'sweep.csv'}, sweep.png and envelopes.png")
 
+    # The overlay of the single scenarios (sweeps have their own, above).
+    swept = {scenario.name for s in sets if s.vary for scenario in s.scenarios}
     formations: dict[str, list[dict]] = {}
-    for o in outcomes:
-        formations.setdefault(o["formation_name"], []).append(o)
+    for job, o in zip(jobs, outcomes):
+        if job.scenario.name not in swept:
+            formations.setdefault(o["formation_name"], []).append(o)
     for name, group in formations.items():
         if len(group) > 1:
             file = "envelopes.png" if len(formations) == 1 else f"envelopes_{name}.png"
@@ -1009,9 +1025,10 @@ Each `<scenario>.json` pins: stopping time and distance, the train's peak tensio
 with their coupler, the max tension/compression envelope of every coupler, and time series of
 speed, distance and a few coupler forces (the middle locomotive's, the end couplers, the peak
 couplers) sampled every {interval} s. `summary.md` lists the headline numbers (`summary.tsv`
-the same for fmu-build's documentation page); the PNG files are figures of these runs. fmu-build packages this folder into the FMU's
-`extra/reference/`, and `tests/python/test_reference.py` reruns the scenarios on the built FMU
-and holds them to these files.
+the same for fmu-build's documentation page); the PNG files are figures of these runs.
+fmu-build packages this folder into the FMU's `extra/reference/`, and
+`tests/python/test_reference.py` reruns the scenarios on the built FMU and holds them to these
+files (its docstring gives the tolerances and why).
 
 Regenerate (after an intended change of the model, and say why in the commit):
 

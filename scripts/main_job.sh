@@ -16,3 +16,10 @@ cargo run --release -p fmu-build
 # wave, the variant that loads the middle locomotive's couplers to ≈ 1 MN (MODEL.md §10).
 .venv/bin/python examples/focused_vehicles.py --fmu target/fmu/HeavyHaulTrain.fmu \
     --out results/focused --wave-speed 70 --stop-time 45
+# The scenario runner on the shipped scenario files (scenarios/README.md): the paper's line
+# conditions, the slow wave, the unit train, the empty wagons and the sensitivity sweeps (focus
+# off, about a minute). The 3D sets (scenarios/focus, scenarios/sensitivity_3d) run at about real
+# time and are left to be run by hand.
+.venv/bin/python examples/run_scenarios.py --fmu target/fmu/HeavyHaulTrain.fmu \
+    --out results/scenarios scenarios/line_conditions.toml scenarios/level_slow_wave.toml \
+    scenarios/unit_1x10kt.toml scenarios/empty_wagons.toml scenarios/sensitivity

@@ -130,7 +130,8 @@ def test_profile_height_is_the_parabola_of_model_md_section_5():
     start = -1040.0  # L_ta = R * 8 permille / 2000 = 40 m before the change point
     for x in (0.0, 5.0, 40.0, 80.0):
         tangent = 0.004 * (start + x + 1000.0)
-        assert profile_height(profile, start + x) - tangent == pytest.approx(-x * x / 2e4, abs=1e-12)
+        offset = profile_height(profile, start + x) - tangent
+        assert offset == pytest.approx(-x * x / 2e4, abs=1e-12)
     s = np.array([-1100.0, -1020.0, -900.0])
     slope = (profile_height(profile, s + 1e-4) - profile_height(profile, s - 1e-4)) / 2e-4
     np.testing.assert_allclose(slope, [0.004, 0.002, -0.004], atol=1e-7)
@@ -178,6 +179,7 @@ def test_the_runner_writes_results_of_a_scenario_a_sweep_and_a_station_input(
         sweep = list(csv.DictReader(f))
     assert [float(r["value"]) for r in sweep] == [0.0, 2.0]
     assert (out / "delay" / "sweep.png").stat().st_size > 0
+    assert (out / "delay" / "envelopes.png").stat().st_size > 0
     with (out / "summary.csv").open() as f:
         summary = list(csv.DictReader(f))
     assert [r["scenario"] for r in summary] == ["short_level", "short_stations", "delay_0",
