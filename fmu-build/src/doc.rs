@@ -453,9 +453,9 @@ coupler <i>j</i> joins vehicles <i>j</i> and <i>j</i>+1.</p>
     if !r.figures.is_empty() {
         h.push_str("<p>Figures (files in <code>extra/reference/</code>):</p>\n");
         for f in &r.figures {
-            write!(
+            writeln!(
                 h,
-                "<figure><img src=\"../extra/reference/{f}\" alt=\"{f}\" style=\"max-width: 100%\"><figcaption><code>{f}</code></figcaption></figure>\n",
+                "<figure><img src=\"../extra/reference/{f}\" alt=\"{f}\" style=\"max-width: 100%\"><figcaption><code>{f}</code></figcaption></figure>",
                 f = esc(f)
             )
             .unwrap();
