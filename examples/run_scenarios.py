@@ -73,6 +73,7 @@ from scenario_file import (  # noqa: E402
     StationCurves,
     SyntheticBrake,
     load_any,
+    patch_toml_value,
 )
 from synthetic_brake import Formation, SyntheticBrakeCurves  # noqa: E402
 
@@ -509,8 +510,9 @@ def summary_row(result: RunResult, formation: Formation) -> dict:
         "compression coupler": int(tm["train.max_compression_coupler"]),
         "mid-loco compression [kN]": loco_compression / 1e3,
         "stopping distance [m]": result.stop_distance,
-        "stopping time [s]": result.stop_time,
-        "simulated [s]": float(result.time[-1]),
+        # Communication points are k * step: rounded, they print as the step grid they are.
+        "stopping time [s]": None if result.stop_time is None else round(result.stop_time, 9),
+        "simulated [s]": round(float(result.time[-1]), 9),
         "wall [s]": result.wall_time,
         "FMU refused a step": "" if result.failure is None else f"at {result.time[-1]:.2f} s",
     }
@@ -719,11 +721,14 @@ def plot_wheel_rail(path: Path, result: RunResult) -> None:
 
 
 def plot_sweep(path: Path, sweep: ScenarioSet, rows: list[dict]) -> None:
+    """Peak coupler forces against the varied value; with the focus on also the focused
+    vehicles' peak Q/P and the live couplers' peak swing angles."""
     plt = _pyplot()
     values = [r["value"] for r in rows]
     qp_keys = [k for k in rows[0] if k.endswith("max Q/P")]
-    n_axes = 2 if qp_keys else 1
-    fig, axes = plt.subplots(n_axes, 1, figsize=(8, 4.5 * n_axes), sharex=True, squeeze=False)
+    swing_keys = [k for k in rows[0] if k.endswith("max |swing| [deg]")]
+    n_axes = 1 + bool(qp_keys) + bool(swing_keys)
+    fig, axes = plt.subplots(n_axes, 1, figsize=(8, 4.2 * n_axes), sharex=True, squeeze=False)
     ax = axes[0, 0]
     ax.plot(values, [r["peak tension [kN]"] for r in rows], "o-", color="tab:red",
             label="peak tension")
@@ -739,13 +744,22 @@ def plot_sweep(path: Path, sweep: ScenarioSet, rows: list[dict]) -> None:
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     ax.set_title(f"{sweep.title}\n(numbers: coupler of the peak compression)", fontsize=10)
-    if qp_keys:
-        ax = axes[1, 0]
-        for key in qp_keys:
-            ax.plot(values, [r[key] for r in rows], "o-", label=key.replace(" max Q/P", ""))
-        ax.set_ylabel("peak Q/P")
+    panel = 1
+    for keys, suffix, ylabel in (
+        (qp_keys, " max Q/P", "peak Q/P"),
+        (swing_keys, " max |swing| [deg]", "peak |swing angle| [deg]"),
+    ):
+        if not keys:
+            continue
+        ax = axes[panel, 0]
+        panel += 1
+        for key in keys:
+            name = key.replace(suffix, "")
+            name = f"vehicle {name[1:]}" if name.startswith("v") else f"coupler {name[1:]}"
+            ax.plot(values, [r[key] for r in rows], "o-", label=name)
+        ax.set_ylabel(ylabel)
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=8, ncol=3)
     axes[-1, 0].set_xlabel(sweep.label or sweep.vary)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
@@ -778,6 +792,10 @@ def write_outputs(result: RunResult, formation: Formation, out: Path) -> dict:
         "brake_input": spec.brake.describe(),
         "scenario_fields": spec.data,
         "fmu_parameters": result.parameters,
+        "resource_overrides": [
+            {"file": f, "table": t, "key": k, "value": v}
+            for (f, t, k), v in spec.resource_overrides.items()
+        ],
         "profile": result.profile,
         "communication_step_s": spec.step,
         "stop_time_limit_s": spec.stop_time,
@@ -806,14 +824,27 @@ def write_outputs(result: RunResult, formation: Formation, out: Path) -> dict:
     return row
 
 
-_FMU_OBJECTS: dict[Path, TrainFMU] = {}
+_FMU_OBJECTS: dict[tuple, TrainFMU] = {}
 
 
-def _train_fmu(path: Path) -> TrainFMU:
-    """One extracted FMU per path and process."""
-    if path not in _FMU_OBJECTS:
-        _FMU_OBJECTS[path] = TrainFMU(path)
-    return _FMU_OBJECTS[path]
+def train_fmu(path: Path, overrides: dict | None = None) -> TrainFMU:
+    """One extracted FMU per path, resource overrides and process.
+
+    Overrides ((file, table, key) -> value) are written into the extracted copy of the
+    resources, which the FMU reads when it is instantiated; the .fmu file is not touched."""
+    overrides = overrides or {}
+    cache_key = (path, tuple(sorted(overrides.items())))
+    if cache_key not in _FMU_OBJECTS:
+        fmu = TrainFMU(path)
+        for (file, table, key), value in overrides.items():
+            target = fmu.unzipdir / "resources" / file
+            try:
+                text = target.read_text(encoding="utf-8")
+                target.write_text(patch_toml_value(text, table, key, value), encoding="utf-8")
+            except (OSError, ValueError) as err:
+                raise RuntimeError(f"cannot set {file} [{table}] {key} in {path}: {err}") from err
+        _FMU_OBJECTS[cache_key] = fmu
+    return _FMU_OBJECTS[cache_key]
 
 
 @dataclass
@@ -828,7 +859,7 @@ class Job:
 
 def run_job(job: Job) -> dict:
     """Run and write one scenario; returns what the set-level outputs need."""
-    fmu = _train_fmu(job.fmu)
+    fmu = train_fmu(job.fmu, job.scenario.resource_overrides)
     progress = Progress(job.label, job.scenario.stop_time, job.live)
     result = run_scenario(fmu, job.scenario, progress)
     row = write_outputs(result, fmu.formation, job.out)

@@ -109,6 +109,7 @@ SCHEMA: dict[str, dict[str, tuple[str, Any]]] = {
         "slack_mm": ("number", _non_negative),
         "switching_speed_m_s": ("number", _positive),
         "chassis_stiffness_kN_mm": ("number", _positive),
+        "loco_free_swing_deg": ("number", _positive),
     },
     "focus": {
         "enabled": ("bool", None),
@@ -144,6 +145,15 @@ FIELD_TO_PARAMETER = {
     "focus.irregularities": ("irregularity.enabled", None),
     "focus.wheel_rail_friction": ("wheel_rail.friction", 1.0),
     "run.solver_step_s": ("solver.step_size", 1.0),
+}
+
+
+#: Scenario fields that the FMU has no parameter for but reads from a resource file when it is
+#: instantiated: field -> (table, key) in the formation's 3D coupler file
+#: (resources/vehicles_3d/<[focus] couplers>.toml). The runner writes the value into the
+#: extracted FMU's copy of that file before instantiating, so the FMU file itself is unchanged.
+COUPLER_3D_FIELDS = {
+    "coupler.loco_free_swing_deg": ("locomotive", "free_angle"),
 }
 
 
@@ -326,6 +336,8 @@ class Scenario:
     timeseries_interval: float = 0.1
     plots: bool = True
     focus: bool = False
+    #: (resource file below resources/, table, key) -> value, written into the FMU's resources
+    resource_overrides: dict[tuple[str, str, str], float] = field(default_factory=dict)
     data: dict = field(default_factory=dict)  # the file's tables as read (for scenario.json)
     sweep_value: float | None = None  # set by a sweep
 
@@ -389,6 +401,28 @@ def scenario_from_data(path: Path, data: dict, name: str) -> Scenario:
             p_max_loco=get("brake", "p_max_loco_kPa", defaults.p_max_loco / KPA) * KPA,
         )
 
+    formation = _resolve_formation(path, data.get("formation", DEFAULT_FORMATION))
+    overrides = {}
+    for dotted, (table_name, key_name) in COUPLER_3D_FIELDS.items():
+        table, key = dotted.split(".")
+        if key not in data.get(table, {}):
+            continue
+        value = data[table][key]
+        if not get("focus", "enabled", False):
+            raise ScenarioError(
+                path, dotted, "acts only in the 3D focused vehicles: set focus.enabled = true",
+                value,
+            )
+        couplers = tomllib.loads(formation.read_text(encoding="utf-8")).get("focus", {}).get(
+            "couplers"
+        )
+        if not couplers:
+            raise ScenarioError(
+                path, dotted, f"formation {formation.stem} has no 3D couplers ([focus] couplers)",
+                value,
+            )
+        overrides[(f"vehicles_3d/{couplers}.toml", table_name, key_name)] = float(value)
+
     step = get("run", "communication_step_s", 0.01)
     stop_time = get("run", "stop_time_s", 150.0)
     if step > stop_time:
@@ -406,7 +440,7 @@ def scenario_from_data(path: Path, data: dict, name: str) -> Scenario:
         path=path,
         title=data.get("title", name),
         description=data.get("description", ""),
-        formation=_resolve_formation(path, data.get("formation", DEFAULT_FORMATION)),
+        formation=formation,
         parameters=parameters,
         parameter_fields=fields,
         brake=brake,
@@ -416,6 +450,7 @@ def scenario_from_data(path: Path, data: dict, name: str) -> Scenario:
         timeseries_interval=interval,
         plots=get("output", "plots", True),
         focus=bool(get("focus", "enabled", False)),
+        resource_overrides=overrides,
         data=data,
     )
 
@@ -561,3 +596,36 @@ def load_any(path: Path) -> list[ScenarioSet]:
         return [load_set(path, data)]
     scenario = scenario_from_data(path, data, path.stem)
     return [ScenarioSet(path.stem, scenario.title, path, [scenario])]
+
+
+def patch_toml_value(text: str, table: str, key: str, value: float) -> str:
+    """``text`` with the value of ``key`` in ``[table]`` replaced (its comment kept).
+
+    A line-based edit, so that the rest of the file stays as written; the key must occur
+    exactly once in the table, as ``key = number``."""
+    lines = text.splitlines(keepends=True)
+    current, hits = None, []
+    for i, line in enumerate(lines):
+        stripped = line.strip()
+        if stripped.startswith("[") and not stripped.startswith("[["):
+            current = stripped.split("]")[0].strip("[ ")
+        elif current == table and stripped.split("=")[0].strip() == key and "=" in stripped:
+            hits.append(i)
+    if len(hits) != 1:
+        raise ValueError(f"[{table}] {key} occurs {len(hits)} times, expected once")
+    line = lines[hits[0]]
+    head, _, rest = line.partition("=")
+    comment = rest[rest.index("#"):].rstrip("\n") if "#" in rest else ""
+    old = rest.split("#")[0].strip()
+    try:
+        float(old)
+    except ValueError as err:
+        raise ValueError(f"[{table}] {key} = {old!r} is not a number") from err
+    new = f"{head.rstrip()} = {value!r}"
+    if comment:
+        new = f"{new.ljust(len(head) + 2 + len(old))} {comment}"
+    lines[hits[0]] = new + "\n"
+    patched = "".join(lines)
+    if tomllib.loads(patched)[table][key] != value:
+        raise ValueError(f"[{table}] {key}: the edit did not take")
+    return patched

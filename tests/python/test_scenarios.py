@@ -197,3 +197,47 @@ def test_a_formation_other_than_the_fmus_gets_its_own_cached_fmu(fmu_path, tmp_p
         FmuCache(tmp_path / "HeavyHaulTrain.fmu", build=False).path_for(
             ROOT / "resources" / "formations" / "unit_1x10kt.toml"
         )
+
+
+def test_a_resource_value_is_replaced_in_its_table_only():
+    from scenario_file import patch_toml_value
+
+    text = (
+        "[wagon]\nfree_angle = 13.0   # deg wagon\n\n[locomotive]\n"
+        "coupler_length = 1.0\nfree_angle = 3.0            # deg [R] SEED\n"
+    )
+    patched = patch_toml_value(text, "locomotive", "free_angle", 4.5)
+    assert "free_angle = 13.0   # deg wagon" in patched
+    assert "# deg [R] SEED" in patched
+    import tomllib
+
+    data = tomllib.loads(patched)
+    assert data["locomotive"]["free_angle"] == 4.5 and data["wagon"]["free_angle"] == 13.0
+    with pytest.raises(ValueError, match="occurs 0 times"):
+        patch_toml_value(text, "locomotive", "stop_stiffness", 1.0)
+
+
+def test_the_locomotive_swing_limit_needs_the_focus(tmp_path):
+    path = _write(tmp_path / "swing.toml", "[coupler]\nloco_free_swing_deg = 4.0\n")
+    with pytest.raises(ScenarioError, match="field 'coupler.loco_free_swing_deg' = 4.0.*focus"):
+        load_scenario(path)
+    _write(path, "[coupler]\nloco_free_swing_deg = 4.0\n[focus]\nenabled = true\n")
+    assert load_scenario(path).resource_overrides == {
+        ("vehicles_3d/couplers_3d.toml", "locomotive", "free_angle"): 4.0
+    }
+
+
+def test_resource_overrides_go_into_the_extracted_copy_not_the_fmu(fmu_path):
+    import tomllib
+    import zipfile
+
+    from run_scenarios import train_fmu
+
+    key = ("vehicles_3d/couplers_3d.toml", "locomotive", "free_angle")
+    fmu = train_fmu(fmu_path, {key: 5.5})
+    extracted = tomllib.loads((fmu.unzipdir / "resources" / key[0]).read_text())
+    assert extracted["locomotive"]["free_angle"] == 5.5
+    with zipfile.ZipFile(fmu_path) as z:
+        shipped = tomllib.loads(z.read(f"resources/{key[0]}").decode())
+    assert shipped["locomotive"]["free_angle"] != 5.5
+    assert train_fmu(fmu_path) is not fmu  # runs without the override get a clean copy
