@@ -469,26 +469,32 @@ def write_positions(path: Path, result: RunResult, formation: Formation) -> None
             )
 
 
+def _after_start(series: np.ndarray) -> np.ndarray:
+    """The values after the first step: the sample at t = 0 is the FMU's initial static state,
+    not a result of the run (this release reports a wagon Q/P of 0.046 there, against at most
+    0.027 during the slow-wave braking)."""
+    return series[1:] if len(series) > 1 else series
+
+
 def focus_peaks(result: RunResult) -> dict[int, dict[str, float]]:
-    """Per focused vehicle: the largest Q/P, ΔP/P̄ and |H| over the run."""
+    """Per focused vehicle: the largest Q/P, ΔP/P̄ and |H| over the run's steps."""
     peaks = {}
     for f in result.focus_layout:
         v = f["vehicle"]
         peaks[v] = {
-            "QP": float(np.max(result.focus_series(f"v{v}_QP"))),
-            "dPP": float(np.max(result.focus_series(f"v{v}_dPP"))),
-            "H_kN": float(np.max(result.focus_series(f"v{v}_H_kN"))),
+            key: float(np.max(_after_start(result.focus_series(f"v{v}_{key}"))))
+            for key in ("QP", "dPP", "H_kN")
         }
     return peaks
 
 
 def swing_peaks(result: RunResult) -> dict[int, float]:
-    """Per live coupler: the largest |swing angle| (deg) at either end."""
+    """Per live coupler: the largest |swing angle| (deg) at either end over the run's steps."""
     return {
         j: float(
             max(
-                np.max(np.abs(result.focus_series(f"c{j}_swing_front_deg"))),
-                np.max(np.abs(result.focus_series(f"c{j}_swing_rear_deg"))),
+                np.max(np.abs(_after_start(result.focus_series(f"c{j}_swing_front_deg")))),
+                np.max(np.abs(_after_start(result.focus_series(f"c{j}_swing_rear_deg")))),
             )
         )
         for j in result.live_couplers
@@ -558,7 +564,8 @@ SUMMARY_NOTE = (
     "vehicles j and j+1); mid-loco compression = the larger max compression of the couplers on "
     "either side of the intermediate locomotive(s); stopping time = first communication point "
     "at which the FMU reports train.stopped. Q/P, dP/P, |H|: the largest over every wheel of "
-    "the focused vehicle and over the run. Brake inputs as named in each scenario: SYNTHETIC "
+    "the focused vehicle and over the run's steps (t > 0; the t = 0 sample is the initial "
+    "static state). Brake inputs as named in each scenario: SYNTHETIC "
     "curves (MODEL.md §10) unless the scenario reads measured curves from a CSV."
 )
 
