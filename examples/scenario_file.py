@@ -509,7 +509,7 @@ def _deep_merge(base: dict, override: dict) -> dict:
     return merged
 
 
-SET_KEYS = {"title", "scenarios", "base", "vary", "values", "label", "override"}
+SET_KEYS = {"title", "scenarios", "base", "vary", "values", "label", "override", "suffix"}
 
 
 def load_set(path: Path, data: dict) -> ScenarioSet:
@@ -531,12 +531,27 @@ def load_set(path: Path, data: dict) -> ScenarioSet:
         files = spec["scenarios"]
         if not isinstance(files, list) or not all(isinstance(f, str) for f in files) or not files:
             raise ScenarioError(path, "set.scenarios", "must be a list of file names", files)
+        override = spec.get("override", {})
+        suffix = spec.get("suffix", "")
+        if not isinstance(override, dict):
+            raise ScenarioError(path, "set.override", "must be a table of scenario fields")
+        if not isinstance(suffix, str) or (override and not suffix):
+            # Overridden copies need their own names beside the files' own runs.
+            raise ScenarioError(path, "set.suffix", "a list set with an override needs a suffix")
         scenarios = []
         for name in files:
             target = (path.parent / name).resolve()
             if not target.is_file():
                 raise ScenarioError(path, "set.scenarios", "file not found", name)
-            scenarios.append(load_scenario(target))
+            if not override:
+                scenarios.append(load_scenario(target))
+                continue
+            data = _deep_merge(read_toml(target), override)
+            try:
+                scenario = scenario_from_data(target, data, target.stem + suffix)
+            except ScenarioError as err:
+                raise ScenarioError(path, "set.override", f"applied to {name}: {err}") from err
+            scenarios.append(scenario)
         return ScenarioSet(path.stem, title, path, scenarios)
 
     for key in ("base", "vary", "values"):

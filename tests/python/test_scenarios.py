@@ -241,3 +241,18 @@ def test_resource_overrides_go_into_the_extracted_copy_not_the_fmu(fmu_path):
         shipped = tomllib.loads(z.read(f"resources/{key[0]}").decode())
     assert shipped["locomotive"]["free_angle"] != 5.5
     assert train_fmu(fmu_path) is not fmu  # runs without the override get a clean copy
+
+
+def test_a_list_set_with_an_override_makes_renamed_copies(tmp_path):
+    (s,) = load_any(SCENARIOS / "focus" / "line_conditions_3d.toml")
+    assert [sc.name for sc in s.scenarios] == [
+        "level_3d", "convex_3d", "concave_3d", "ramp_up_4_3d", "ramp_down_4_3d", "ramp_down_12_3d"
+    ]
+    assert all(sc.focus and sc.parameters["focus.enabled"] for sc in s.scenarios)
+    assert s.scenarios[1].parameters["profile.grade_after"] == pytest.approx(-0.004)
+    path = _write(
+        tmp_path / "set.toml",
+        f'[set]\nscenarios = ["{LEVEL}"]\n[set.override.focus]\nenabled = true\n',
+    )
+    with pytest.raises(ScenarioError, match="field 'set.suffix'"):
+        load_any(path)
