@@ -470,9 +470,10 @@ def write_positions(path: Path, result: RunResult, formation: Formation) -> None
 
 
 def _after_start(series: np.ndarray) -> np.ndarray:
-    """The values after the first step: the sample at t = 0 is the FMU's initial static state,
-    not a result of the run (this release reports a wagon Q/P of 0.046 there, against at most
-    0.027 during the slow-wave braking)."""
+    """The values after the first step: the sample at t = 0 is the FMU's initial static state
+    before any step. (A wheel's Q/P at rest comes from the contact geometry alone; running,
+    creep forces change it, and near standstill it returns — a run to standstill shows the value
+    at rest at its end, which can be a wagon's largest.)"""
     return series[1:] if len(series) > 1 else series
 
 
@@ -565,8 +566,9 @@ SUMMARY_NOTE = (
     "either side of the intermediate locomotive(s); stopping time = first communication point "
     "at which the FMU reports train.stopped. Q/P, dP/P, |H|: the largest over every wheel of "
     "the focused vehicle and over the run's steps (t > 0; the t = 0 sample is the initial "
-    "static state). Brake inputs as named in each scenario: SYNTHETIC "
-    "curves (MODEL.md §10) unless the scenario reads measured curves from a CSV."
+    "static state; near standstill Q/P returns to its value at rest). Brake inputs as named "
+    "in each scenario: SYNTHETIC curves (MODEL.md §10) unless the scenario reads measured "
+    "curves from a CSV."
 )
 
 
