@@ -91,6 +91,8 @@ pub struct MovingWindowParams {
     pub margin: f64,
     /// Beam elements per sleeper bay.
     pub elements_per_bay: usize,
+    /// The lateral system's step as a multiple of the vertical one (1: the same step).
+    pub lateral_step_ratio: usize,
 }
 
 /// The whole vertical track table of one resource file.

@@ -126,6 +126,8 @@ impl StructureBuilder {
             column,
             values,
             factor: Vec::new(),
+            inverse_diagonal: Vec::new(),
+            damping_stiffness: Vec::new(),
             u: vec![0.0; n],
             v: vec![0.0; n],
             a: vec![0.0; n],
@@ -133,6 +135,10 @@ impl StructureBuilder {
         };
         s.factor = s.banded(|[m, c, k]| m + GAMMA * h * c + BETA * h * h * k);
         banded_cholesky(&mut s.factor, n, hbw);
+        s.inverse_diagonal = (0..n)
+            .map(|i| 1.0 / s.factor[i * (hbw + 1) + hbw])
+            .collect();
+        s.damping_stiffness = s.values.iter().map(|&[_, c, k]| [c, k]).collect();
         s
     }
 }
@@ -150,6 +156,10 @@ pub struct LinearStructure {
     values: Vec<[f64; 3]>,
     /// Cholesky factor L of S, row-major band: `factor[i·(b+1) + b − (i − j)]` = L_ij.
     factor: Vec<f64>,
+    /// 1 / L_ii (the solves multiply instead of dividing).
+    inverse_diagonal: Vec<f64>,
+    /// [C, K] of `values`, in the same order: what the step reads.
+    damping_stiffness: Vec<[f64; 2]>,
     /// Displacement, velocity, acceleration.
     u: Vec<f64>,
     v: Vec<f64>,
@@ -234,12 +244,18 @@ impl LinearStructure {
             let mut sum = fi;
             for e in self.row_start[i]..self.row_start[i + 1] {
                 let j = self.column[e] as usize;
-                let [_, c, k] = self.values[e];
+                let [c, k] = self.damping_stiffness[e];
                 sum -= k * self.u[j] + c * self.v[j];
             }
             *r = sum;
         }
-        banded_solve(&self.factor, self.n, self.hbw, &mut self.rhs);
+        solve_with_inverse_diagonal(
+            &self.factor,
+            &self.inverse_diagonal,
+            self.n,
+            self.hbw,
+            &mut self.rhs,
+        );
         for i in 0..n {
             let a = self.rhs[i];
             self.u[i] += bh2 * a;
@@ -352,6 +368,26 @@ fn banded_solve(band: &[f64], n: usize, b: usize, x: &mut [f64]) {
     }
     for i in (0..n).rev() {
         x[i] /= band[i * w + b];
+        let xi = x[i];
+        let j0 = i.saturating_sub(b);
+        let row = &band[i * w + b - (i - j0)..i * w + b];
+        for (xj, l) in x[j0..i].iter_mut().zip(row) {
+            *xj -= l * xi;
+        }
+    }
+}
+
+/// [`banded_solve`] with the diagonal's reciprocals precomputed: the time loop's solve.
+fn solve_with_inverse_diagonal(band: &[f64], inverse: &[f64], n: usize, b: usize, x: &mut [f64]) {
+    let w = b + 1;
+    for i in 0..n {
+        let j0 = i.saturating_sub(b);
+        let row = &band[i * w + b - (i - j0)..i * w + b];
+        let s: f64 = row.iter().zip(&x[j0..i]).map(|(l, y)| l * y).sum();
+        x[i] = (x[i] - s) * inverse[i];
+    }
+    for i in (0..n).rev() {
+        x[i] *= inverse[i];
         let xi = x[i];
         let j0 = i.saturating_sub(b);
         let row = &band[i * w + b - (i - j0)..i * w + b];

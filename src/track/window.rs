@@ -38,7 +38,13 @@
 //! # Integration
 //!
 //! Newmark's method ([`super::structure`]) at the vehicles' step; the loads are the step means
-//! of the wheel forces at the wheels' mid-step positions.
+//! of the wheel forces at the wheels' mid-step positions. The lateral system, the larger one
+//! (six rail dofs per node against two per rail vertically), steps at a multiple of that step
+//! (`lateral_step_ratio` of the track table, 2 by default) under the mean of the loads in
+//! between, its displacements extrapolated with its velocities meanwhile. Why that is safe:
+//! the lateral coupling to the wheels is one-way in its rates (the creepages do not see the
+//! rails' lateral velocity, crate::vehicle::focus), and the lateral track's own modes that
+//! braking excites are below 100 Hz (ωh ≤ 0.13 at 2×10⁻⁴ s).
 
 use super::structure::{LinearStructure, StructureBuilder};
 use super::TrackParams;
@@ -136,6 +142,15 @@ pub struct TrackWindow {
     lateral: LinearStructure,
     vertical_load: [Vec<f64>; 2],
     lateral_load: Vec<f64>,
+    /// Vertical step h [s].
+    step: f64,
+    /// The lateral system steps once every `lateral_ratio` steps, at that multiple of h,
+    /// under the mean of their loads (module documentation, "Integration").
+    lateral_ratio: usize,
+    /// Steps since the lateral system's last step (state).
+    lateral_pending: usize,
+    /// Sum of the lateral loads of those steps (state).
+    lateral_sum: Vec<f64>,
 }
 
 /// Hermite cubic shape functions on an element of length l at ξ ∈ [0, 1]: [N₁, N₂, N₃, N₄] for
@@ -218,7 +233,11 @@ impl TrackWindow {
         let element_length = params.sleeper.spacing / elements_per_bay as f64;
         let vertical = Self::vertical_structure(params, vertical_layout, bays, element_length);
         let lateral = Self::lateral_structure(params, lateral_layout, bays, element_length);
-        let (vertical, lateral) = (vertical.build(step), lateral.build(step));
+        let lateral_ratio = params.moving_window.lateral_step_ratio.max(1);
+        let (vertical, lateral) = (
+            vertical.build(step),
+            lateral.build(step * lateral_ratio as f64),
+        );
         TrackWindow {
             params: params.clone(),
             bays,
@@ -229,6 +248,10 @@ impl TrackWindow {
             lateral_layout,
             vertical_load: [vec![0.0; vertical.dofs()], vec![0.0; vertical.dofs()]],
             lateral_load: vec![0.0; lateral.dofs()],
+            step,
+            lateral_ratio,
+            lateral_pending: 0,
+            lateral_sum: vec![0.0; lateral.dofs()],
             vertical: [vertical.clone(), vertical],
             lateral,
         }
@@ -384,11 +407,14 @@ impl TrackWindow {
         let roll = |u: &[f64]| (1.0 - xi) * u[l1 + 2] + xi * u[l2 + 2];
         let lu = self.lateral.displacement();
         let lvel = self.lateral.velocity();
+        let lateral_rate = sum(lvel, &ldofs) + h * roll(lvel);
+        // The lateral state lags by the steps since its last step: extrapolated over them.
+        let lag = self.lateral_pending as f64 * self.step;
         RailPoint {
             vertical: sum(vs.displacement(), &vdofs),
             vertical_rate: sum(vs.velocity(), &vdofs),
-            lateral: sum(lu, &ldofs) + h * roll(lu),
-            lateral_rate: sum(lvel, &ldofs) + h * roll(lvel),
+            lateral: sum(lu, &ldofs) + h * roll(lu) + lag * lateral_rate,
+            lateral_rate,
         }
     }
 
@@ -477,7 +503,23 @@ impl TrackWindow {
         for (s, f) in self.vertical.iter_mut().zip(&self.vertical_load) {
             s.step(f);
         }
-        self.lateral.step(&self.lateral_load);
+        for (sum, f) in self.lateral_sum.iter_mut().zip(&self.lateral_load) {
+            *sum += f;
+        }
+        self.lateral_pending += 1;
+        if self.lateral_pending == self.lateral_ratio {
+            let scale = 1.0 / self.lateral_ratio as f64;
+            for (f, sum) in self
+                .lateral_load
+                .iter_mut()
+                .zip(self.lateral_sum.iter_mut())
+            {
+                *f = scale * *sum;
+                *sum = 0.0;
+            }
+            self.lateral.step(&self.lateral_load);
+            self.lateral_pending = 0;
+        }
     }
 
     /// Static equilibrium under `loads` (the roll coupling iterated to its fixed point).
@@ -487,6 +529,8 @@ impl TrackWindow {
             s.reset();
         }
         self.lateral.reset();
+        self.lateral_pending = 0;
+        self.lateral_sum.iter_mut().for_each(|x| *x = 0.0);
         for _ in 0..8 {
             self.assemble_loads(loads);
             for (s, f) in self.vertical.iter_mut().zip(&self.vertical_load) {
@@ -517,6 +561,10 @@ impl TrackWindow {
             s.shift(by * sv);
         }
         self.lateral.shift(by * sl);
+        let n = self.lateral_sum.len();
+        let d = (by * sl).min(n);
+        self.lateral_sum.copy_within(d.., 0);
+        self.lateral_sum[n - d..].iter_mut().for_each(|x| *x = 0.0);
         self.origin += by as f64 * self.params.sleeper.spacing;
     }
 
@@ -525,25 +573,35 @@ impl TrackWindow {
         self.origin = origin;
     }
 
-    /// Length of the flat state: the origin, then [u, v, a] of each system.
+    /// Length of the flat state: the origin and the lateral steps pending, then [u, v, a] of
+    /// each system, then the pending lateral load sum.
     pub fn state_len(&self) -> usize {
-        1 + 3 * (2 * self.vertical[0].dofs() + self.lateral.dofs())
+        2 + 3 * (2 * self.vertical[0].dofs() + self.lateral.dofs()) + self.lateral_sum.len()
     }
 
     pub fn write_state(&self, out: &mut [f64]) {
         out[0] = self.origin;
-        let nv = 3 * self.vertical[0].dofs();
-        self.vertical[0].write_state(&mut out[1..1 + nv]);
-        self.vertical[1].write_state(&mut out[1 + nv..1 + 2 * nv]);
-        self.lateral.write_state(&mut out[1 + 2 * nv..]);
+        out[1] = self.lateral_pending as f64;
+        let (nv, nl) = (3 * self.vertical[0].dofs(), 3 * self.lateral.dofs());
+        let o = 2;
+        self.vertical[0].write_state(&mut out[o..o + nv]);
+        self.vertical[1].write_state(&mut out[o + nv..o + 2 * nv]);
+        self.lateral
+            .write_state(&mut out[o + 2 * nv..o + 2 * nv + nl]);
+        out[o + 2 * nv + nl..].copy_from_slice(&self.lateral_sum);
     }
 
+    /// Reads [`write_state`](Self::write_state)'s layout (a pending count out of range is
+    /// clamped: the state bytes are checked for finiteness, not for meaning).
     pub fn read_state(&mut self, state: &[f64]) {
         self.origin = state[0];
-        let nv = 3 * self.vertical[0].dofs();
-        self.vertical[0].read_state(&state[1..1 + nv]);
-        self.vertical[1].read_state(&state[1 + nv..1 + 2 * nv]);
-        self.lateral.read_state(&state[1 + 2 * nv..]);
+        self.lateral_pending = (state[1].max(0.0) as usize).min(self.lateral_ratio - 1);
+        let (nv, nl) = (3 * self.vertical[0].dofs(), 3 * self.lateral.dofs());
+        let o = 2;
+        self.vertical[0].read_state(&state[o..o + nv]);
+        self.vertical[1].read_state(&state[o + nv..o + 2 * nv]);
+        self.lateral.read_state(&state[o + 2 * nv..o + 2 * nv + nl]);
+        self.lateral_sum.copy_from_slice(&state[o + 2 * nv + nl..]);
     }
 
     /// Kinetic and strain energy of the three systems [J] (the roll coupling's explicit part

@@ -781,6 +781,12 @@ fn check_window(p: &TrackParams) -> Result<(), ConfigError> {
             w.margin
         )));
     }
+    if !(1..=8).contains(&w.lateral_step_ratio) {
+        return Err(err(format!(
+            "track '{}': [moving_window] field 'lateral_step_ratio' must be 1 to 8, got {}",
+            p.name, w.lateral_step_ratio
+        )));
+    }
     if !(1..=8).contains(&w.elements_per_bay) {
         return Err(err(format!(
             "track '{}': [moving_window] field 'elements_per_bay' must be 1 to 8, got {}",
