@@ -4,15 +4,19 @@
 //! curves (MODEL.md §10, not measured).
 //!
 //! `cargo run --release --example focus_study -- lines [WAVE]` (the six line conditions at brake
-//! wave WAVE m/s, default 250) or `-- sweep` (level track at wave speeds 250, 100, 70, 50 m/s).
+//! wave WAVE m/s, default 250) or `-- sweep` (level track at wave speeds 250, 100, 70, 50 m/s);
+//! add `--elastic` for the elastic track (then also the peak rail displacements, the largest
+//! vertical rail deflection and lateral head displacement under the wheels, and the largest
+//! wheel load P of each focused vehicle).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
 use common::*;
 use heavy_haul_train::vehicle::focus::{WHEELSET_OUTPUTS, WHEEL_OUTPUTS};
 
-fn run(name: &str, before: f64, after: f64, wave: f64, until: f64) {
+fn run(name: &str, before: f64, after: f64, wave: f64, until: f64, elastic: bool) {
     let mut m = default_model_3d();
+    m.set_track_elastic(elastic);
     set_line(&mut m, before, after);
     let brake = SyntheticBrake {
         wave_speed: wave,
@@ -25,6 +29,7 @@ fn run(name: &str, before: f64, after: f64, wave: f64, until: f64) {
     let couplers = [105usize, 106, 167, 168];
     let n = focus.slots.len();
     let (mut qp, mut dpp, mut h) = (vec![0.0f64; n], vec![0.0f64; n], vec![0.0f64; n]);
+    let (mut dz, mut dy, mut p) = (vec![0.0f64; n], vec![0.0f64; n], vec![0.0f64; n]);
     let t0 = std::time::Instant::now();
     let s = run_emergency(&mut m, &brake, 0.01, until, |m| {
         let d = m.data();
@@ -42,6 +47,11 @@ fn run(name: &str, before: f64, after: f64, wave: f64, until: f64) {
                 qp[k] = qp[k].max(w[2]).max(w[r + 2]);
                 dpp[k] = dpp[k].max(w[3]).max(w[r + 3]);
                 h[k] = h[k].max(w[2 * r].abs());
+                for side in [0, r] {
+                    p[k] = p[k].max(w[side]);
+                    dy[k] = dy[k].max(w[side + 4].abs());
+                    dz[k] = dz[k].max(w[side + 5]);
+                }
                 at += WHEELSET_OUTPUTS;
             }
         }
@@ -65,6 +75,14 @@ fn run(name: &str, before: f64, after: f64, wave: f64, until: f64) {
             dpp[k],
             h[k] / 1e3
         );
+        if elastic {
+            line += &format!(
+                "P {:.1} kN rail dz {:.3} dy {:.3} mm | ",
+                p[k] / 1e3,
+                1e3 * dz[k],
+                1e3 * dy[k]
+            );
+        }
     }
     line += &format!(
         "max Q/P {:.3} dP/P {:.3}; stop {:.1} s; {:.2}x real time",
@@ -77,20 +95,22 @@ fn run(name: &str, before: f64, after: f64, wave: f64, until: f64) {
 }
 
 fn main() {
-    let mode = std::env::args().nth(1).unwrap_or_else(|| "sweep".into());
+    let elastic = std::env::args().any(|a| a == "--elastic");
+    let args: Vec<String> = std::env::args().filter(|a| a != "--elastic").collect();
+    let mode = args.get(1).cloned().unwrap_or_else(|| "sweep".into());
     match mode.as_str() {
         "lines" => {
-            let wave = std::env::args()
-                .nth(2)
+            let wave = args
+                .get(2)
                 .map(|s| s.parse().expect("wave speed"))
                 .unwrap_or(250.0);
             for (name, a, b) in LINE_CONDITIONS {
-                run(name, a, b, wave, 90.0);
+                run(name, a, b, wave, 90.0, elastic);
             }
         }
         _ => {
             for wave in [250.0, 100.0, 70.0, 50.0] {
-                run("level", 0.0, 0.0, wave, 90.0);
+                run("level", 0.0, 0.0, wave, 90.0, elastic);
             }
         }
     }

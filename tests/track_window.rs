@@ -341,3 +341,32 @@ fn a_following_window_matches_a_long_fixed_window() {
     assert!(moves > 0, "the window must have moved");
     assert!(worst < 0.005);
 }
+
+/// With the loaded element's clamped deflection added (`element_compliance`), the static
+/// deflection under a load anywhere in a bay is converged already at one element per bay:
+/// within 0.05 % of four elements per bay at the sleeper, a quarter and half way between
+/// (without it, one element per bay is ≈ 1 % stiff at mid-span).
+#[test]
+fn the_element_compliance_makes_one_element_per_bay_exact_in_statics() {
+    let p = params();
+    let deflection = |elements: usize, offset: f64, with_local: bool| {
+        let mut w = window(&p, 40, elements);
+        let x = centre(&w) + offset;
+        let nodal = static_vertical(&mut w, x);
+        nodal
+            + if with_local {
+                w.element_compliance(x) * WHEEL_LOAD
+            } else {
+                0.0
+            }
+    };
+    for offset in [0.0, 0.15, 0.3] {
+        let reference = deflection(4, offset, true);
+        let one = deflection(1, offset, true) / reference - 1.0;
+        let bare = deflection(1, offset, false) / reference - 1.0;
+        println!(
+            "offset {offset}: one element {one:+.2e}, without the element compliance {bare:+.2e}"
+        );
+        assert!(one.abs() < 5e-4);
+    }
+}

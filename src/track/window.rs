@@ -40,11 +40,11 @@
 //! Newmark's method ([`super::structure`]) at the vehicles' step; the loads are the step means
 //! of the wheel forces at the wheels' mid-step positions. The lateral system, the larger one
 //! (six rail dofs per node against two per rail vertically), steps at a multiple of that step
-//! (`lateral_step_ratio` of the track table, 2 by default) under the mean of the loads in
+//! (`lateral_step_ratio` of the track table, 4 by default) under the mean of the loads in
 //! between, its displacements extrapolated with its velocities meanwhile. Why that is safe:
 //! the lateral coupling to the wheels is one-way in its rates (the creepages do not see the
 //! rails' lateral velocity, crate::vehicle::focus), and the lateral track's own modes that
-//! braking excites are below 100 Hz (ωh ≤ 0.13 at 2×10⁻⁴ s).
+//! braking excites are below 100 Hz (ωh ≤ 0.25 at 4×10⁻⁴ s, a period error (ωh)²/12 ≤ 0.5 %).
 
 use super::structure::{LinearStructure, StructureBuilder};
 use super::TrackParams;
@@ -432,6 +432,20 @@ impl TrackWindow {
         );
         let shape = [(v1, n[0]), (v1 + 1, n[1]), (v2, n[2]), (v2 + 1, n[3])];
         self.vertical[0].step_compliance(&shape)
+    }
+
+    /// The rail's local static compliance under a load at ground position x beyond what the
+    /// element's nodes carry [m/N]: the deflection of the loaded element clamped at its nodes,
+    /// l³ ξ³ (1 − ξ)³ / (3 E I). With it the deflection under a load anywhere in an element is
+    /// exact in statics (the cubic element is exact at its nodes, and between nodes the rail
+    /// has no foundation). The element's own mass in this shape is neglected.
+    pub fn element_compliance(&self, x: f64) -> f64 {
+        let Some((_, xi)) = self.locate(x) else {
+            return 0.0;
+        };
+        let l = self.element_length;
+        let shape = xi * (1.0 - xi);
+        l * l * l * shape * shape * shape / (3.0 * self.params.rail.bending_stiffness())
     }
 
     /// Vertical displacement (down) of sleeper s's half under `rail` [m].

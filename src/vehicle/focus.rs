@@ -691,12 +691,15 @@ impl FocusGroup {
             // right = vehicle −y), but not its rate: in the creepages the rails' lateral
             // velocity would be the creep damper f₂₂/V against a rail of ≈ 10 kg effective
             // mass at this step (module documentation).
-            let c = track.compliance_at(x);
+            // The loaded element's own static give (the element clamped at its nodes) adds in
+            // series, so the deflection is exact at any position between the nodes.
+            let (c, local) = (track.compliance_at(x), track.window.element_compliance(x));
             for (i, p) in points.iter().enumerate() {
                 let last = track.loads[2 * w + i].vertical;
                 rails.displacement[i] += p.vertical + ahead * p.vertical_rate - c * last;
                 rails.velocity[i] += p.vertical_rate;
-                rails.compliance[i] = c;
+                rails.compliance[i] = c + local;
+                track.points[w][i].vertical += local * last;
             }
             let mean = |f: fn(&RailPoint) -> f64| 0.5 * (f(&points[0]) + f(&points[1]));
             self.system.track_shift[w][0] -= mean(|p| p.lateral) + ahead * mean(|p| p.lateral_rate);
@@ -866,11 +869,13 @@ impl GroupTrack {
             for (w, &x) in positions.iter().enumerate() {
                 let points = [track.window.rail_point(0, x), track.window.rail_point(1, x)];
                 track.points[w] = points;
-                let c = track.compliance_at(x);
+                let (c, local) = (track.compliance_at(x), track.window.element_compliance(x));
                 let rails = &mut group.system.rails[w];
                 for (i, p) in points.iter().enumerate() {
-                    rails.displacement[i] = p.vertical - c * track.loads[2 * w + i].vertical;
-                    rails.compliance[i] = c;
+                    let load = track.loads[2 * w + i].vertical;
+                    rails.displacement[i] = p.vertical - c * load;
+                    rails.compliance[i] = c + local;
+                    track.points[w][i].vertical += local * load;
                 }
                 rails.velocity = [0.0; 2];
             }
