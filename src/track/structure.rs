@@ -264,6 +264,66 @@ impl LinearStructure {
         }
     }
 
+    /// [`step`](Self::step) of two structures with the same matrices (the two rails of a
+    /// track) in one pass over the matrices: `self` under `f`, `twin` under `g`. The results
+    /// equal two separate steps; the pass reads the matrices and the factor once.
+    pub fn step_twin(&mut self, twin: &mut LinearStructure, f: &[f64], g: &[f64]) {
+        debug_assert!(self.n == twin.n && self.hbw == twin.hbw && self.h == twin.h);
+        let (h, n) = (self.h, self.n);
+        let (bh2, gh) = (BETA * h * h, GAMMA * h);
+        let (pu, pv) = ((0.5 - BETA) * h * h, (1.0 - GAMMA) * h);
+        for s in [&mut *self, &mut *twin] {
+            for i in 0..n {
+                s.u[i] += h * s.v[i] + pu * s.a[i];
+                s.v[i] += pv * s.a[i];
+            }
+        }
+        for i in 0..n {
+            let (mut r, mut q) = (f[i], g[i]);
+            for e in self.row_start[i]..self.row_start[i + 1] {
+                let j = self.column[e] as usize;
+                let [c, k] = self.damping_stiffness[e];
+                r -= k * self.u[j] + c * self.v[j];
+                q -= k * twin.u[j] + c * twin.v[j];
+            }
+            self.rhs[i] = r;
+            twin.rhs[i] = q;
+        }
+        // Both triangular solves, the two right-hand sides side by side.
+        let (b, w) = (self.hbw, self.hbw + 1);
+        let (x, y) = (&mut self.rhs, &mut twin.rhs);
+        for i in 0..n {
+            let j0 = i.saturating_sub(b);
+            let row = &self.factor[i * w + b - (i - j0)..i * w + b];
+            let (mut sx, mut sy) = (0.0, 0.0);
+            for (k, l) in row.iter().enumerate() {
+                sx += l * x[j0 + k];
+                sy += l * y[j0 + k];
+            }
+            x[i] = (x[i] - sx) * self.inverse_diagonal[i];
+            y[i] = (y[i] - sy) * self.inverse_diagonal[i];
+        }
+        for i in (0..n).rev() {
+            x[i] *= self.inverse_diagonal[i];
+            y[i] *= self.inverse_diagonal[i];
+            let (xi, yi) = (x[i], y[i]);
+            let j0 = i.saturating_sub(b);
+            let row = &self.factor[i * w + b - (i - j0)..i * w + b];
+            for (k, l) in row.iter().enumerate() {
+                x[j0 + k] -= l * xi;
+                y[j0 + k] -= l * yi;
+            }
+        }
+        for s in [&mut *self, &mut *twin] {
+            for i in 0..n {
+                let a = s.rhs[i];
+                s.u[i] += bh2 * a;
+                s.v[i] += gh * a;
+                s.a[i] = a;
+            }
+        }
+    }
+
     /// Static equilibrium K u = f (velocities and accelerations zero). Factors K: for
     /// initialisation and tests, not for the time loop (it allocates).
     pub fn set_static(&mut self, f: &[f64]) {
@@ -441,6 +501,32 @@ mod tests {
             last = e;
         }
         assert!(last > 0.8 * e0 && last < e0, "{last} of {e0}");
+    }
+
+    #[test]
+    fn a_twin_step_equals_two_steps() {
+        let mut b = StructureBuilder::new(7);
+        for i in 0..7 {
+            b.add_mass(i, 1.0 + i as f64);
+            b.add_spring(&[(i, 1.0)], 10.0, 0.3);
+            if i + 2 < 7 {
+                b.add_spring(&[(i, 1.0), (i + 2, -1.0)], 4.0, 0.1);
+            }
+        }
+        let s = b.build(0.01);
+        let (mut a, mut twin) = (s.clone(), s.clone());
+        let (mut a2, mut twin2) = (s.clone(), s);
+        let f: Vec<f64> = (0..7).map(|i| (i as f64).sin()).collect();
+        let g: Vec<f64> = (0..7).map(|i| (i as f64).cos()).collect();
+        for _ in 0..50 {
+            a.step_twin(&mut twin, &f, &g);
+            a2.step(&f);
+            twin2.step(&g);
+        }
+        for i in 0..7 {
+            assert!((a.displacement()[i] - a2.displacement()[i]).abs() < 1e-14);
+            assert!((twin.velocity()[i] - twin2.velocity()[i]).abs() < 1e-14);
+        }
     }
 
     #[test]

@@ -514,9 +514,8 @@ impl TrackWindow {
     /// One step under the wheel loads (held through the step).
     pub fn step(&mut self, loads: &[RailLoad]) {
         self.assemble_loads(loads);
-        for (s, f) in self.vertical.iter_mut().zip(&self.vertical_load) {
-            s.step(f);
-        }
+        let [left, right] = &mut self.vertical;
+        left.step_twin(right, &self.vertical_load[0], &self.vertical_load[1]);
         for (sum, f) in self.lateral_sum.iter_mut().zip(&self.lateral_load) {
             *sum += f;
         }

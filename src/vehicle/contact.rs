@@ -780,8 +780,7 @@ impl WheelRailContact {
             // Rigid-body displacement of the contact point from the rigid-contact pose.
             let d = [0.0, -position[2] * d_roll, d_z + position[1] * d_roll];
             let approach = -dot(d, normal);
-            let normal_force = self.params.hertz.force(approach);
-            let size = normal_force.cbrt();
+            let (normal_force, size) = self.params.hertz.force_and_cube_root(approach);
             let moving = cross(frame_rate, position);
             let v = [
                 v_centre[0] + moving[0],
@@ -1227,11 +1226,11 @@ impl WheelRailContact {
             w.approach -= drop * w.normal[2];
             // The vertical compliance along the normal, for the normal force along it.
             let normal_compliance = compliance * w.normal[2] * w.normal[2];
-            w.normal_force = self
+            let (normal_force, size) = self
                 .params
                 .hertz
                 .force_in_series(w.approach, normal_compliance);
-            let size = w.normal_force.cbrt();
+            w.normal_force = normal_force;
             w.semi_axes = [w.geometry.patch.a1 * size, w.geometry.patch.b1 * size];
             w.slip[1] += drop_rate * w.tangent[2];
         }

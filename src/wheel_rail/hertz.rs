@@ -36,16 +36,28 @@ impl HertzSpring {
         x * x.sqrt()
     }
 
-    /// Normal force of the Hertz spring in series with a linear compliance c [m/N] (the rail's
-    /// immediate response to the force within one implicit step): the P ≥ 0 with
-    /// G P^{2/3} + c P = δ. In s = P^{1/3} the residual G s² + c s³ − δ is convex for s > 0, so
-    /// Newton from the Hertz-only root (an upper bound) descends monotonically onto the root.
-    pub fn force_in_series(&self, approach: f64, compliance: f64) -> f64 {
+    /// [`force`](Self::force) and its cube root N^{1/3} (which scales the contact patch), the
+    /// latter as √(δ/G): no cube root to take.
+    #[inline]
+    pub fn force_and_cube_root(&self, approach: f64) -> (f64, f64) {
         if approach <= 0.0 {
-            return 0.0;
+            return (0.0, 0.0);
+        }
+        let root = (approach / self.constant).sqrt();
+        (root * root * root, root)
+    }
+
+    /// Normal force of the Hertz spring in series with a linear compliance c [m/N] (the rail's
+    /// immediate response to the force within one implicit step), and its cube root: the
+    /// P ≥ 0 with G P^{2/3} + c P = δ. In s = P^{1/3} the residual G s² + c s³ − δ is convex for
+    /// s > 0, so Newton from the Hertz-only root (an upper bound) descends monotonically onto
+    /// the root.
+    pub fn force_in_series(&self, approach: f64, compliance: f64) -> (f64, f64) {
+        if approach <= 0.0 {
+            return (0.0, 0.0);
         }
         if compliance <= 0.0 {
-            return self.force(approach);
+            return self.force_and_cube_root(approach);
         }
         let g = self.constant;
         let mut s = (approach / g).sqrt();
@@ -57,7 +69,7 @@ impl HertzSpring {
                 break;
             }
         }
-        s * s * s
+        (s * s * s, s)
     }
 
     /// Static approach under a force, δ = G·P^(2/3) [m].
@@ -185,9 +197,12 @@ mod tests {
         let h = HertzSpring::worn_tread(0.42);
         let (p, c) = (120e3, 2.5e-10);
         let delta = h.approach(p) + c * p;
-        assert!((h.force_in_series(delta, c) / p - 1.0).abs() < 1e-12);
-        assert_eq!(h.force_in_series(delta, 0.0), h.force(delta));
-        assert_eq!(h.force_in_series(-1e-6, c), 0.0);
+        let (force, root) = h.force_in_series(delta, c);
+        assert!((force / p - 1.0).abs() < 1e-12 && (root / p.cbrt() - 1.0).abs() < 1e-12);
+        assert_eq!(h.force_in_series(delta, 0.0).0, h.force(delta));
+        let (plain, plain_root) = h.force_and_cube_root(delta);
+        assert!((plain_root / plain.cbrt() - 1.0).abs() < 1e-14);
+        assert_eq!(h.force_in_series(-1e-6, c), (0.0, 0.0));
     }
 
     #[test]
