@@ -2,7 +2,8 @@
 
 Runs the FMU with ``focus.enabled`` = true: the middle locomotive and the wagons on each side
 of it, plus a wagon far from both locomotives, as full 3D vehicle models with wheel-rail
-contact on rigid track, inside the longitudinal train. The brake pressures are the SYNTHETIC
+contact on rigid track (with ``--elastic`` on the elastic track), inside the longitudinal
+train. The brake pressures are the SYNTHETIC
 emergency curves of ``synthetic_brake.py`` (never measured); the default scenario is level
 track with the slow brake wave (70 m/s, MODEL.md §10), the variant that brings the compression
 at the middle locomotive to the paper's range.
@@ -15,12 +16,16 @@ Outputs, below ``--out`` (default ``results/focused``):
 * ``<scenario>/coupler_swing.png`` - swing angles and lateral forces of the middle
   locomotive's couplers and of the far wagon's;
 * ``<scenario>/wheel_rail.png`` - Q/P, ΔP/P̄ and H of each focused vehicle;
+* ``<scenario>/rail_displacement.png`` - with ``--elastic`` (the elastic track, FMU parameter
+  ``track.elastic``): the largest vertical rail deflection and lateral head displacement under
+  the wheels of each focused vehicle, and its largest wheel load P;
 * ``<scenario>/focus_summary.json`` - peaks per focused vehicle and coupler.
 
 Usage::
 
     python examples/focused_vehicles.py --fmu target/fmu/HeavyHaulTrain.fmu --out results/focused
     python examples/focused_vehicles.py --wave-speed 250 --stop-time 40
+    python examples/focused_vehicles.py --elastic   # on the elastic track
 """
 
 from __future__ import annotations
@@ -40,6 +45,7 @@ from hht_fmu import DEFAULT_FMU, TrainFMU, vehicle_names  # noqa: E402
 from synthetic_brake import SyntheticBrakeCurves  # noqa: E402
 
 WHEEL_QUANTITIES = ("P", "Q", "QP", "dPP")
+RAIL_QUANTITIES = ("rail_dz", "rail_dy")
 
 
 def focus_layout(fmu: TrainFMU) -> list[dict]:
@@ -93,6 +99,21 @@ class FocusProbe:
                 for w in range(1, f["wheelsets"] + 1)
             ]
         )
+        names = {v.name for v in fmu.model_description.modelVariables}
+        self.rails = "focus[1].wheelset[1].left.rail_dz" in names
+        self._rails = (
+            inst.real_block(
+                [
+                    f"focus[{f['k']}].wheelset[{w}].{side}.{q}"
+                    for f in self.focus
+                    for w in range(1, f["wheelsets"] + 1)
+                    for side in ("left", "right")
+                    for q in RAIL_QUANTITIES
+                ]
+            )
+            if self.rails
+            else None
+        )
 
     def keys(self) -> list[str]:
         keys = []
@@ -107,6 +128,8 @@ class FocusProbe:
         for f in self.focus:
             v = f["vehicle"]
             keys += [f"v{v}_QP", f"v{v}_dPP", f"v{v}_H_kN"]
+            if self.rails:
+                keys += [f"v{v}_P_kN", f"v{v}_rail_dz_mm", f"v{v}_rail_dy_mm"]
         return keys
 
     def read(self) -> dict:
@@ -129,22 +152,36 @@ class FocusProbe:
             row[f"v{f['vehicle']}_H_kN"] = (
                 float(np.max(np.abs(h[k_h : k_h + f["wheelsets"]]))) / 1e3
             )
+            if self.rails:
+                rails = self._rails.read()[k_h * 4 : (k_h + f["wheelsets"]) * 4].reshape(-1, 2)
+                row[f"v{f['vehicle']}_P_kN"] = float(np.max(block[:, 0])) / 1e3
+                row[f"v{f['vehicle']}_rail_dz_mm"] = float(np.max(rails[:, 0])) * 1e3
+                row[f"v{f['vehicle']}_rail_dy_mm"] = float(np.max(np.abs(rails[:, 1]))) * 1e3
             k_w += n
             k_h += f["wheelsets"]
         return row
 
 
-def run(fmu: TrainFMU, wave_speed: float, step: float, stop_time: float, line: tuple[float, float]):
+def run(
+    fmu: TrainFMU,
+    wave_speed: float,
+    step: float,
+    stop_time: float,
+    line: tuple[float, float],
+    elastic: bool = False,
+):
     curves = SyntheticBrakeCurves(fmu.formation, wave_speed=wave_speed)
+    parameters = {
+        "focus.enabled": True,
+        "profile.source": 2,
+        "profile.grade_before": line[0],
+        "profile.grade_after": line[1],
+    }
+    if elastic:
+        # The FMU has the parameter only where its formation lays an elastic track.
+        parameters["track.elastic"] = True
     with fmu.instance() as inst:
-        inst.initialize(
-            parameters={
-                "focus.enabled": True,
-                "profile.source": 2,
-                "profile.grade_before": line[0],
-                "profile.grade_after": line[1],
-            }
-        )
+        inst.initialize(parameters=parameters)
         pressures = inst.real_block(vehicle_names(fmu.n_vehicles, "bc_pressure"))
         probe = FocusProbe(fmu, inst)
         train = inst.real_block(["train.speed"])
@@ -212,6 +249,25 @@ def plot(out: Path, focus, couplers, rows, title: str) -> None:
     fig.savefig(out / "wheel_rail.png", dpi=120)
     plt.close(fig)
 
+    if f"v{focus[0]['vehicle']}_rail_dz_mm" not in rows[0]:
+        return
+    fig, axes = plt.subplots(3, 1, figsize=(10, 9), sharex=True)
+    for f in focus:
+        v = f["vehicle"]
+        label = f"vehicle {v}"
+        axes[0].plot(t, [r[f"v{v}_rail_dz_mm"] for r in rows], label=label)
+        axes[1].plot(t, [r[f"v{v}_rail_dy_mm"] for r in rows], label=label)
+        axes[2].plot(t, [r[f"v{v}_P_kN"] for r in rows], label=label)
+    axes[0].set_ylabel("max rail deflection\nunder a wheel (mm, down)")
+    axes[1].set_ylabel("max |rail head lateral\ndisplacement| (mm)")
+    axes[2].set_ylabel("max wheel load P (kN)")
+    axes[2].set_xlabel("time (s)")
+    axes[0].legend(fontsize=8)
+    axes[0].set_title(f"Elastic track under the focused vehicles - {title}")
+    fig.tight_layout()
+    fig.savefig(out / "rail_displacement.png", dpi=120)
+    plt.close(fig)
+
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -222,13 +278,19 @@ def main() -> int:
                         help="gradients before and after the change point (rise/run)")
     parser.add_argument("--step", type=float, default=0.05, help="communication step (s)")
     parser.add_argument("--stop-time", type=float, default=90.0)
+    parser.add_argument("--elastic", action="store_true",
+                        help="run the focused vehicles on the elastic track (track.elastic)")
     args = parser.parse_args()
 
     fmu = TrainFMU(args.fmu)
     name = f"grade_{args.grade[0]*1e3:+.0f}_{args.grade[1]*1e3:+.0f}_wave_{args.wave_speed:.0f}"
+    if args.elastic:
+        name += "_elastic"
     out = Path(args.out) / name
     out.mkdir(parents=True, exist_ok=True)
-    focus, couplers, rows, wall, maxima = run(fmu, args.wave_speed, args.step, args.stop_time, tuple(args.grade))
+    focus, couplers, rows, wall, maxima = run(
+        fmu, args.wave_speed, args.step, args.stop_time, tuple(args.grade), args.elastic
+    )
     write_csv(out / "focus_timeseries.csv", rows)
     title = f"SYNTHETIC brake curves, wave {args.wave_speed:.0f} m/s, grades {args.grade[0]*1e3:+.0f}/{args.grade[1]*1e3:+.0f} ‰"
     plot(out, focus, couplers, rows, title)
@@ -247,6 +309,15 @@ def main() -> int:
                 "max_QP": max(r[f"v{f['vehicle']}_QP"] for r in rows),
                 "max_dPP": max(r[f"v{f['vehicle']}_dPP"] for r in rows),
                 "max_H_kN": max(r[f"v{f['vehicle']}_H_kN"] for r in rows),
+                **(
+                    {
+                        "max_P_kN": max(r[f"v{f['vehicle']}_P_kN"] for r in rows),
+                        "max_rail_dz_mm": max(r[f"v{f['vehicle']}_rail_dz_mm"] for r in rows),
+                        "max_rail_dy_mm": max(r[f"v{f['vehicle']}_rail_dy_mm"] for r in rows),
+                    }
+                    if args.elastic
+                    else {}
+                ),
             }
             for f in focus
         },

@@ -78,3 +78,31 @@ def test_cruising_with_the_3d_models_keeps_the_couplers_centred(fmu):
         assert abs(out["coupler[107].swing_rear"]) < 1e-9
         assert abs(out["focus[1].wheelset[1].H"]) < 1.0
         assert out["train.max_dPP"] < 0.05
+
+
+def test_the_elastic_track_deflects_under_the_wheels_and_carries_them(fmu):
+    """Issue 4 through fmpy: with track.elastic the rails under a focused wagon's wheels sit
+    about 1.3-1.5 mm down (the Winkler value of a 122.6 kN wheel load is 1.39 mm; neighbouring
+    wheels and the ballast shear move it), the wagon's wheel loads still sum to its weight, and
+    a second of cruising keeps the deflection and the outputs steady; on the rigid track the
+    same outputs read zero."""
+    rails = [
+        f"focus[2].wheelset[{w}].{side}.rail_dz" for w in range(1, 5) for side in ("left", "right")
+    ]
+    loads = [name.replace("rail_dz", "P") for name in rails]
+    with fmu.instance() as inst:
+        inst.initialize(parameters={"focus.enabled": True, "track.elastic": True})
+        start = inst.get(rails + loads)
+        assert math.isclose(sum(start[n] for n in loads), C80_MASS * G, rel_tol=1e-5)
+        for n in rails:
+            assert 1.0e-3 < start[n] < 2.0e-3, (n, start[n])
+        for _ in range(20):
+            inst.do_step(0.05)
+        after = inst.get(rails + loads + ["focus[2].wheelset[1].left.rail_dy"])
+        assert all(math.isfinite(v) for v in after.values()), after
+        for n in rails:
+            assert abs(after[n] - start[n]) < 0.05e-3, (n, start[n], after[n])
+        assert abs(after["focus[2].wheelset[1].left.rail_dy"]) < 1e-3
+    with fmu.instance() as inst:
+        inst.initialize(parameters={"focus.enabled": True})
+        assert all(v == 0.0 for v in inst.get(rails).values())
