@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table of heavy_haul_train (src/variables.rs) for one formation; do not edit by hand -->
-<fmiModelDescription fmiVersion="2.0" modelName="HeavyHaulTrain" guid="{da88298f-a96d-e831-1501-a924a404713e}" description="Combined 2x10^4 t train: HXD1 + 105 C80 (loaded) + HXD1 + 105 C80 (loaded)" version="0.1.0" license="MIT" generationTool="heavy_haul_train 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HeavyHaulTrain" guid="{03138edd-108c-a1e8-d938-b36cc5abbd95}" description="Combined 2x10^4 t train: HXD1 + 105 C80 (loaded) + HXD1 + 105 C80 (loaded)" version="0.1.0" license="MIT" generationTool="heavy_haul_train 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HeavyHaulTrain" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -8674,7 +8674,7 @@
     </ScalarVariable>
     <!-- index 2156 -->
     <ScalarVariable name="track.elastic" valueReference="2155" description="Run the focused vehicles on the elastic track of the formation (rails, sleepers, ballast in a window that moves with them); false: the rigid track" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 2157 -->
     <ScalarVariable name="wheel_rail.friction" valueReference="2156" description="Wheel–rail friction coefficient of the focused vehicles&apos; contacts" causality="parameter" variability="fixed" initial="exact">

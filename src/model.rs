@@ -119,10 +119,10 @@ impl Parameters {
             // returns elastically (a growing 1.1 Hz oscillation to the flange within 7 s at
             // 80 km/h with FRA class 6); `irregularity.enabled` switches them on for studies.
             irregularity_enabled: false,
-            // Off by default in this release: the elastic track windows cost about 1.5 s of
-            // wall time per simulated second on top of the 3D vehicles (issue 4 is to make
-            // them real-time); `track.elastic` switches them on where the formation lays one.
-            track_elastic: false,
+            // On wherever the formation lays an elastic track: the focused vehicles then run
+            // on it (the default formation at about real time); `track.elastic` = false puts
+            // them back on the rigid track.
+            track_elastic: config.focus.as_ref().is_some_and(|f| f.has_elastic_track()),
         }
     }
 }

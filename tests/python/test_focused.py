@@ -81,7 +81,7 @@ def test_cruising_with_the_3d_models_keeps_the_couplers_centred(fmu):
 
 
 def test_the_elastic_track_deflects_under_the_wheels_and_carries_them(fmu):
-    """Issue 4 through fmpy: with track.elastic the rails under a focused wagon's wheels sit
+    """Issue 4 through fmpy: with track.elastic (the default) the rails under a focused wagon's wheels sit
     about 1.3-1.5 mm down (the Winkler value of a 122.6 kN wheel load is 1.39 mm; neighbouring
     wheels and the ballast shear move it), the wagon's wheel loads still sum to its weight, and
     a second of cruising keeps the deflection and the outputs steady; on the rigid track the
@@ -104,5 +104,5 @@ def test_the_elastic_track_deflects_under_the_wheels_and_carries_them(fmu):
             assert abs(after[n] - start[n]) < 0.05e-3, (n, start[n], after[n])
         assert abs(after["focus[2].wheelset[1].left.rail_dy"]) < 1e-3
     with fmu.instance() as inst:
-        inst.initialize(parameters={"focus.enabled": True})
+        inst.initialize(parameters={"focus.enabled": True, "track.elastic": False})
         assert all(v == 0.0 for v in inst.get(rails).values())
