@@ -8,7 +8,8 @@
 //! windows alone (stepped under static wheel loads), measured in one run (the machine is
 //! shared: compare the ratios).
 //!
-//! `cargo bench --bench focused_vehicles` (add `-- --quick` for a 10 s run).
+//! `cargo bench --bench focused_vehicles` (add `-- --quick` for a 10 s run, `-- --seconds 100`
+//! for a run of that length: the 100 s of emergency braking, to standstill and beyond).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -26,13 +27,22 @@ fn seconds_per_second(vehicles: &[usize], simulated: f64, elastic: bool) -> f64 
     };
     let start = Instant::now();
     run_emergency(&mut m, &brake, 0.01, simulated, |_| {});
-    simulated / start.elapsed().as_secs_f64()
+    // The run ends at standstill if that comes first: the time reached is what was simulated.
+    m.time() / start.elapsed().as_secs_f64()
 }
 
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
-    let simulated = if quick { 10.0 } else { 30.0 };
-    println!("focused vehicles, level track, brake wave 70 m/s, first {simulated:.0} s:");
+    let args: Vec<String> = std::env::args().collect();
+    let seconds = args
+        .iter()
+        .position(|a| a == "--seconds")
+        .and_then(|i| args.get(i + 1))
+        .map(|s| s.parse::<f64>().expect("--seconds takes a number"));
+    let simulated = seconds.unwrap_or(if quick { 10.0 } else { 30.0 });
+    println!(
+        "focused vehicles, level track, brake wave 70 m/s, first {simulated:.0} s (or to standstill):"
+    );
     let base = seconds_per_second(&[], simulated, false);
     println!("  longitudinal only (212 single masses):         {base:>8.1} s/s");
     for (label, focus) in [

@@ -181,6 +181,9 @@ class RunResult(ScenarioResult):
     def focus_series(self, key: str) -> np.ndarray:
         return self.focus_values[:, self.focus_keys.index(key)]
 
+    def has_focus_series(self, key: str) -> bool:
+        return key in self.focus_keys
+
 
 class _ProbeBlock:
     """A FocusProbe seen as a block of values (for record_until_stopped's ``extra``)."""
@@ -704,12 +707,21 @@ def plot_brake_inputs(path: Path, result: RunResult, formation: Formation) -> No
 
 def plot_wheel_rail(path: Path, result: RunResult) -> None:
     """Q/P, ΔP/P̄ and |H| of every focused vehicle side by side (one column per vehicle, the
-    same y scale in a row) so that the most loaded vehicle is seen at a glance."""
+    same y scale in a row) so that the most loaded vehicle is seen at a glance; on the elastic
+    track also the largest wheel load and the rail displacements under the wheels."""
     plt = _pyplot()
     layout = result.focus_layout
     rows = (("QP", "max Q/P"), ("dPP", "max ΔP/P̄"), ("H_kN", "max |H| [kN]"))
+    first = f"v{layout[0]['vehicle']}_rail_dz_mm"
+    if result.has_focus_series(first):
+        rows += (
+            ("P_kN", "max P [kN]"),
+            ("rail_dz_mm", "max rail dz [mm]"),
+            ("rail_dy_mm", "max |rail dy| [mm]"),
+        )
     fig, axes = plt.subplots(
-        len(rows), len(layout), figsize=(3.3 * len(layout), 7.5), sharex=True, sharey="row",
+        len(rows), len(layout), figsize=(3.3 * len(layout), 2.5 * len(rows)), sharex=True,
+        sharey="row",
         squeeze=False,
     )
     for c, f in enumerate(layout):

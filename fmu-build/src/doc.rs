@@ -465,11 +465,115 @@ coupler <i>j</i> joins vehicles <i>j</i> and <i>j</i>+1.</p>
 }
 
 /// The whole page; `reference`, if given, adds the section of the shipped reference results.
+/// One engineering estimate of the resource files: the file (relative to `resources/`), its
+/// line number and the line (a `key = value  # … [E] …` entry or its comment).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Estimate {
+    pub file: String,
+    pub line: usize,
+    pub text: String,
+}
+
+/// Every line tagged [E] in the TOML files below `resources` (sorted by file, then line).
+pub fn estimates(resources: &std::path::Path) -> Result<Vec<Estimate>, String> {
+    fn walk(
+        base: &std::path::Path,
+        dir: &std::path::Path,
+        out: &mut Vec<Estimate>,
+    ) -> Result<(), String> {
+        let mut entries: Vec<_> = std::fs::read_dir(dir)
+            .map_err(|e| format!("{}: {e}", dir.display()))?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .collect();
+        entries.sort();
+        for path in entries {
+            if path.is_dir() {
+                walk(base, &path, out)?;
+            } else if path.extension().is_some_and(|x| x == "toml") {
+                let text = std::fs::read_to_string(&path)
+                    .map_err(|e| format!("{}: {e}", path.display()))?;
+                let file = path
+                    .strip_prefix(base)
+                    .unwrap_or(&path)
+                    .display()
+                    .to_string();
+                for (n, line) in text.lines().enumerate() {
+                    if line.contains("[E]") {
+                        out.push(Estimate {
+                            file: file.clone(),
+                            line: n + 1,
+                            text: line.trim().to_string(),
+                        });
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+    let mut out = Vec::new();
+    walk(resources, resources, &mut out)?;
+    Ok(out)
+}
+
+fn estimates_section(list: &[Estimate]) -> String {
+    let mut h = String::from(
+        "<h2>Engineering estimates [E]</h2>\n<p>Values in the resource files that are not \
+         published figures but estimates, each with its reasoning in the file (a comment on the \
+         line or above it). They are the parameters to replace with better data and to vary in \
+         sensitivity studies. Generated from the files packed in this FMU.</p>\n\
+         <table><tr><th>file</th><th>line</th><th>entry</th></tr>\n",
+    );
+    for e in list {
+        writeln!(
+            h,
+            "<tr><td>{}</td><td>{}</td><td><code>{}</code></td></tr>",
+            esc(&e.file),
+            e.line,
+            esc(&e.text)
+        )
+        .unwrap();
+    }
+    h.push_str("</table>\n");
+    h
+}
+
+const FOCUS_SECTION: &str = r#"<h2>Focused vehicles in 3D and the elastic track</h2>
+<p>The vehicles of the formation's <code>[focus]</code> table (see <code>focus[k].vehicle</code>) run as
+multibody models inside the train when <code>focus.enabled</code> is true; their car bodies' longitudinal
+motion is the train model's own degree of freedom. The C80 wagon on K6 three-piece bogies has 11 bodies (car
+body, bolsters, side frames, wheelsets; centre plate with yaw friction, side bearings, spring nests,
+variable-friction wedges, adapter pads); the HXD1 locomotive has two sections of 7 bodies (car body, two
+bogie frames, four wheelsets; primary and secondary suspension with dampers, traction rods) joined by a
+drawbar. Adjacent focused vehicles form one system; they advance in RK4 steps of 10<sup>−4</sup> s inside
+each step of the train.</p>
+<p><b>Wheel–rail contact.</b> Contact geometry tables from the wheel and rail profiles (LM / JM3 against the
+75 kg/m rail at 1:40, flange contact included), Zhai's Hertz spring N = (δ/G)<sup>3/2</sup>, Kalker's linear
+creep coefficients saturated by Shen–Hedrick–Elkins, the wheelset spin in quasi-static equilibrium with the
+brake torque; Q/P = lateral over vertical wheel force (Q positive outward), ΔP/P̄ = (P<sub>static</sub> − P)/P<sub>static</sub>,
+H = Q<sub>left</sub> − Q<sub>right</sub>.</p>
+<p><b>Coupler swing</b> (seed Eq. 4–9): each coupler is a bar between the draft keys of the two car bodies;
+its angles follow from their lateral, roll and yaw motion, with the free swing limit of the DFC-E100 coupler
+(3°) and a stiff stop beyond, the compression-dependent centring of the wagon couplers, the lateral bar force
+on both car bodies and a stick–slip vertical force between the coupler heads.</p>
+<p><b>Elastic track</b> (<code>track.elastic</code>, on by default where the formation lays one): each group of
+focused vehicles runs on a track window that moves with it by whole sleeper bays: both rails as Hermite
+Euler–Bernoulli beams in vertical and lateral bending and in torsion on discrete rail pads, the two half
+sleepers (vertical and roll) and the sleeper's lateral motion, ballast blocks with shear coupling and the
+subgrade (Zhai's ballasted track). Newmark steps (γ = 0.6) at the vehicles' step; the wheels' step-mean forces
+load the rails; the rails' vertical displacement enters the Hertz contact in series with the rail's give
+within the step; the track centre line follows the rail heads. Not modelled: the rails' lateral velocity in
+the creepages and the gauge change in the contact geometry (the tables are at the nominal gauge).
+Outputs: <code>rail_dz</code> (down) and <code>rail_dy</code> (outward) under every wheel.</p>
+<p><b>Track irregularities</b> (<code>irregularity.enabled</code>, off by default): FRA class 5/6 PSDs,
+reproducible from a seed; a 100 m run-in.</p>
+"#;
+
 pub fn index_html(
     table: &VariableTable,
     config: &TrainConfig,
     guid: &str,
     reference: Option<&Reference>,
+    estimates: &[Estimate],
 ) -> String {
     let mut h = String::new();
     let f = &config.formation;
@@ -555,7 +659,9 @@ steps no longer than <code>solver.step_size</code>, and fmi2DoStep lands exactly
 Inputs are held constant over a communication step. Gradients beyond ±50 ‰, negative or non-finite
 values are refused with fmi2Error and a log message naming the variable.</p>
 "#);
-    if !has_3d {
+    if has_3d {
+        h.push_str(FOCUS_SECTION);
+    } else {
         h.push_str("<p><b>Not in this FMU.</b> The 3D vehicle–track models of focused vehicles (coupler swing angles, coupler lateral and vertical forces, wheel–rail forces, derailment coefficients) are not part of this build: all its outputs are longitudinal.</p>\n");
     }
 
@@ -577,6 +683,9 @@ values are refused with fmi2Error and a log message naming the variable.</p>
 
     if let Some(r) = reference {
         h.push_str(&reference_section(r));
+    }
+    if !estimates.is_empty() {
+        h.push_str(&estimates_section(estimates));
     }
 
     write!(
@@ -623,6 +732,20 @@ mod tests {
         assert!(Reference::parse("scenario\ttitle\n", &files).is_err());
         let two = format!("{text}convex\tConvex\tother\t1\t1\t1\t1\t1\t1\n");
         assert!(Reference::parse(&two, &files).is_err());
+    }
+
+    #[test]
+    fn estimates_are_collected_from_the_resource_files() {
+        let resources = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../resources");
+        let list = estimates(&resources).unwrap();
+        assert!(list.iter().all(|e| e.text.contains("[E]") && e.line > 0));
+        // The ballast shear coupling of Zhai's track is one (resources/track/ballasted_75kg.toml).
+        assert!(list
+            .iter()
+            .any(|e| e.file.ends_with("ballasted_75kg.toml")
+                && e.text.starts_with("shear_stiffness")));
+        let html = estimates_section(&list);
+        assert_eq!(html.matches("<tr><td>").count(), list.len());
     }
 
     #[test]

@@ -304,7 +304,8 @@ fn build(args: &Args) -> Result<(), String> {
     let xml = model_description::model_description(&table, &config);
     let guid = model_description::guid(&table, &config);
     let reference = reference_for(&root, &config.formation.name)?;
-    let html = doc::index_html(&table, &config, &guid, reference.as_ref());
+    let estimates = doc::estimates(&staging)?;
+    let html = doc::index_html(&table, &config, &guid, reference.as_ref(), &estimates);
 
     let mut entries = vec![
         Entry {

@@ -589,10 +589,13 @@ mod tests {
     }
 
     /// RK4 converges at fourth order: the lateral position after 0.5 s at 20 m/s (started 1 mm
-    /// off centre in equilibrium) at steps h = 2e-4, 1e-4 and 5e-5 s against h = 6.25e-6 s;
-    /// halving the step divides the error by 13.4 and 16.1 (accepted 10…22: at 4e-4 s the
-    /// 280 Hz Hertz bounce, ωh = 0.7, is not yet asymptotic, and the kinks of the linearly
-    /// interpolated table cost a little order). The error at 1e-4 s is 2e-13 m.
+    /// off centre in equilibrium) at steps h = 2e-4 and 1e-4 s against h = 6.25e-6 s; halving
+    /// the step divides the error by 12.2 (accepted 10…22: the 280 Hz Hertz bounce is at
+    /// ωh = 0.35 at 2e-4 s, not quite asymptotic, and the kinks of the linearly interpolated
+    /// table cost a little order). The error at 1e-4 s is 2.5e-13 m. At 5e-5 s the error
+    /// (≈ 1e-14 m) is at the floor set by rounding: changing how the patch size's cube root is
+    /// computed (cbrt against √(δ/G), equal to the last bits) moved it by 40 %, so that step only
+    /// has to stay below 2e-14 m, not to show the order.
     #[test]
     fn rk4_converges_at_fourth_order() {
         let base = cone_wheelset();
@@ -614,10 +617,9 @@ mod tests {
             .iter()
             .map(|&h| (run(h) - reference).abs())
             .collect();
-        for w in errors.windows(2) {
-            let ratio = w[0] / w[1];
-            assert!((10.0..22.0).contains(&ratio), "{errors:?}");
-        }
+        let ratio = errors[0] / errors[1];
+        assert!((10.0..22.0).contains(&ratio), "{errors:?}");
+        assert!(errors[2] < 2e-14, "{errors:?}");
     }
 
     /// The static equilibrium of the centred wheelset carries the axle load on two equal
