@@ -2,8 +2,8 @@
 
 Runs the FMU with ``focus.enabled`` = true: the middle locomotive and the wagons on each side
 of it, plus a wagon far from both locomotives, as full 3D vehicle models with wheel-rail
-contact on rigid track (with ``--elastic`` on the elastic track), inside the longitudinal
-train. The brake pressures are the SYNTHETIC
+contact on the elastic track under them (the FMU's default; ``--track rigid`` for the rigid
+track), inside the longitudinal train. The brake pressures are the SYNTHETIC
 emergency curves of ``synthetic_brake.py`` (never measured); the default scenario is level
 track with the slow brake wave (70 m/s, MODEL.md §10), the variant that brings the compression
 at the middle locomotive to the paper's range.
@@ -16,16 +16,16 @@ Outputs, below ``--out`` (default ``results/focused``):
 * ``<scenario>/coupler_swing.png`` - swing angles and lateral forces of the middle
   locomotive's couplers and of the far wagon's;
 * ``<scenario>/wheel_rail.png`` - Q/P, ΔP/P̄ and H of each focused vehicle;
-* ``<scenario>/rail_displacement.png`` - with ``--elastic`` (the elastic track, FMU parameter
-  ``track.elastic``): the largest vertical rail deflection and lateral head displacement under
-  the wheels of each focused vehicle, and its largest wheel load P;
+* ``<scenario>/rail_displacement.png`` - on the elastic track (FMU parameter ``track.elastic``):
+  the largest vertical rail deflection and lateral head displacement under the wheels of each
+  focused vehicle, and its largest wheel load P;
 * ``<scenario>/focus_summary.json`` - peaks per focused vehicle and coupler.
 
 Usage::
 
     python examples/focused_vehicles.py --fmu target/fmu/HeavyHaulTrain.fmu --out results/focused
     python examples/focused_vehicles.py --wave-speed 250 --stop-time 40
-    python examples/focused_vehicles.py --elastic   # on the elastic track
+    python examples/focused_vehicles.py --track rigid   # on the rigid track
 """
 
 from __future__ import annotations
@@ -168,7 +168,7 @@ def run(
     step: float,
     stop_time: float,
     line: tuple[float, float],
-    elastic: bool = False,
+    elastic: bool = True,
 ):
     curves = SyntheticBrakeCurves(fmu.formation, wave_speed=wave_speed)
     parameters = {
@@ -177,9 +177,11 @@ def run(
         "profile.grade_before": line[0],
         "profile.grade_after": line[1],
     }
-    if elastic:
-        # The FMU has the parameter only where its formation lays an elastic track.
-        parameters["track.elastic"] = True
+    # The FMU has the parameter only where its formation lays an elastic track.
+    if "track.elastic" in {v.name for v in fmu.model_description.modelVariables}:
+        parameters["track.elastic"] = elastic
+    elif elastic:
+        raise SystemExit("this FMU's formation lays no elastic track: use --track rigid")
     with fmu.instance() as inst:
         inst.initialize(parameters=parameters)
         pressures = inst.real_block(vehicle_names(fmu.n_vehicles, "bc_pressure"))
@@ -249,8 +251,9 @@ def plot(out: Path, focus, couplers, rows, title: str) -> None:
     fig.savefig(out / "wheel_rail.png", dpi=120)
     plt.close(fig)
 
-    if f"v{focus[0]['vehicle']}_rail_dz_mm" not in rows[0]:
-        return
+    first = f"v{focus[0]['vehicle']}_rail_dz_mm"
+    if first not in rows[0] or not any(r[first] for r in rows):
+        return  # no elastic track in this FMU, or the run was on the rigid track
     fig, axes = plt.subplots(3, 1, figsize=(10, 9), sharex=True)
     for f in focus:
         v = f["vehicle"]
@@ -278,18 +281,18 @@ def main() -> int:
                         help="gradients before and after the change point (rise/run)")
     parser.add_argument("--step", type=float, default=0.05, help="communication step (s)")
     parser.add_argument("--stop-time", type=float, default=90.0)
-    parser.add_argument("--elastic", action="store_true",
-                        help="run the focused vehicles on the elastic track (track.elastic)")
+    parser.add_argument("--track", choices=("elastic", "rigid"), default="elastic",
+                        help="the track under the focused vehicles (FMU parameter track.elastic)")
     args = parser.parse_args()
 
     fmu = TrainFMU(args.fmu)
     name = f"grade_{args.grade[0]*1e3:+.0f}_{args.grade[1]*1e3:+.0f}_wave_{args.wave_speed:.0f}"
-    if args.elastic:
-        name += "_elastic"
+    if args.track == "rigid":
+        name += "_rigid"
     out = Path(args.out) / name
     out.mkdir(parents=True, exist_ok=True)
     focus, couplers, rows, wall, maxima = run(
-        fmu, args.wave_speed, args.step, args.stop_time, tuple(args.grade), args.elastic
+        fmu, args.wave_speed, args.step, args.stop_time, tuple(args.grade), args.track == "elastic"
     )
     write_csv(out / "focus_timeseries.csv", rows)
     title = f"SYNTHETIC brake curves, wave {args.wave_speed:.0f} m/s, grades {args.grade[0]*1e3:+.0f}/{args.grade[1]*1e3:+.0f} ‰"
@@ -315,7 +318,7 @@ def main() -> int:
                         "max_rail_dz_mm": max(r[f"v{f['vehicle']}_rail_dz_mm"] for r in rows),
                         "max_rail_dy_mm": max(r[f"v{f['vehicle']}_rail_dy_mm"] for r in rows),
                     }
-                    if args.elastic
+                    if args.track == "elastic"
                     else {}
                 ),
             }

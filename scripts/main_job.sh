@@ -16,10 +16,10 @@ cargo run --release -p fmu-build
 # wave, the variant that loads the middle locomotive's couplers to ≈ 1 MN (MODEL.md §10).
 .venv/bin/python examples/focused_vehicles.py --fmu target/fmu/HeavyHaulTrain.fmu \
     --out results/focused --wave-speed 70 --stop-time 45
-# The same on the elastic track under the focused vehicles (track.elastic): rail deflections
-# and lateral head displacements under the wheels (rail_displacement.png).
+# The same on the rigid track, for comparison (the run above is on the elastic track, the
+# FMU's default: its rail_displacement.png shows the rails under the wheels).
 .venv/bin/python examples/focused_vehicles.py --fmu target/fmu/HeavyHaulTrain.fmu \
-    --out results/focused --wave-speed 70 --stop-time 45 --elastic
+    --out results/focused --wave-speed 70 --stop-time 45 --track rigid
 # The scenario runner on the shipped scenario files (scenarios/README.md): the paper's line
 # conditions, the slow wave, the unit train, the empty wagons and the sensitivity sweeps (focus
 # off, about a minute). The 3D sets (scenarios/focus, scenarios/sensitivity_3d) run at about real

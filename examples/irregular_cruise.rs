@@ -1,0 +1,38 @@
+//! Study aid: the default focused vehicles cruising at 80 km/h over the FRA class 6
+//! irregularities (no brakes), on the elastic or the rigid track, until a wheel leaves its
+//! contact table or `SECONDS` pass: prints each second the largest Q/P and ΔP/P̄ so far.
+//!
+//! `cargo run --release --example irregular_cruise -- [rigid|elastic] [SECONDS]`
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::*;
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let elastic = args.get(1).map_or(true, |a| a != "rigid");
+    let seconds: f64 = args.get(2).map_or(15.0, |s| s.parse().expect("seconds"));
+    let mut m = default_model_3d();
+    m.set_track_elastic(elastic);
+    m.parameters_mut().irregularity_enabled = true;
+    m.initialize(0.0);
+    let wall = std::time::Instant::now();
+    let steps = (seconds / 0.01).round() as usize;
+    for k in 0..steps {
+        if let Err(e) = m.do_step(k as f64 * 0.01, 0.01) {
+            println!("t = {:.2} s: {e:?}", m.time());
+            return;
+        }
+        if (k + 1) % 100 == 0 {
+            let d = m.data();
+            println!(
+                "t = {:>5.1} s: max Q/P {:.3} at {:?}, max dP/P {:.3} at {:?}",
+                m.time(),
+                d.focus.max_qp,
+                d.focus.max_qp_at,
+                d.focus.max_dpp,
+                d.focus.max_dpp_at
+            );
+        }
+    }
+    println!("{seconds} s in {:.1} s wall", wall.elapsed().as_secs_f64());
+}
