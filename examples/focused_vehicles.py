@@ -234,41 +234,35 @@ def plot(out: Path, focus, couplers, rows, title: str) -> None:
     fig.savefig(out / "coupler_swing.png", dpi=120)
     plt.close(fig)
 
-    fig, axes = plt.subplots(3, 1, figsize=(10, 9), sharex=True)
-    for f in focus:
-        v = f["vehicle"]
-        label = f"vehicle {v}"
-        axes[0].plot(t, [r[f"v{v}_QP"] for r in rows], label=label)
-        axes[1].plot(t, [r[f"v{v}_dPP"] for r in rows], label=label)
-        axes[2].plot(t, [r[f"v{v}_H_kN"] for r in rows], label=label)
-    axes[0].set_ylabel("max Q/P")
-    axes[1].set_ylabel("max ΔP/P̄")
-    axes[2].set_ylabel("max |H| (kN)")
-    axes[2].set_xlabel("time (s)")
-    axes[0].legend(fontsize=8)
-    axes[0].set_title(f"Wheel-rail forces of the focused vehicles - {title}")
-    fig.tight_layout()
-    fig.savefig(out / "wheel_rail.png", dpi=120)
-    plt.close(fig)
-
+    panels = (("QP", "max Q/P"), ("dPP", "max ΔP/P̄"), ("H_kN", "max |H| (kN)"))
+    per_vehicle_panels(plt, out / "wheel_rail.png", focus, t, rows, panels,
+                       f"Wheel-rail forces of the focused vehicles - {title}")
     first = f"v{focus[0]['vehicle']}_rail_dz_mm"
     if first not in rows[0] or not any(r[first] for r in rows):
         return  # no elastic track in this FMU, or the run was on the rigid track
-    fig, axes = plt.subplots(3, 1, figsize=(10, 9), sharex=True)
+    panels = (
+        ("rail_dz_mm", "max rail deflection\nunder a wheel (mm, down)"),
+        ("rail_dy_mm", "max |rail head lateral\ndisplacement| (mm)"),
+        ("P_kN", "max wheel load P (kN)"),
+    )
+    per_vehicle_panels(plt, out / "rail_displacement.png", focus, t, rows, panels,
+                       f"Elastic track under the focused vehicles - {title}")
+
+
+def per_vehicle_panels(plt, path: Path, focus, t, rows, panels, title: str) -> None:
+    """One panel per quantity (key suffix, axis label), a line per focused vehicle."""
+    fig, axes = plt.subplots(len(panels), 1, figsize=(10, 3 * len(panels)), sharex=True)
     for f in focus:
         v = f["vehicle"]
-        label = f"vehicle {v}"
-        axes[0].plot(t, [r[f"v{v}_rail_dz_mm"] for r in rows], label=label)
-        axes[1].plot(t, [r[f"v{v}_rail_dy_mm"] for r in rows], label=label)
-        axes[2].plot(t, [r[f"v{v}_P_kN"] for r in rows], label=label)
-    axes[0].set_ylabel("max rail deflection\nunder a wheel (mm, down)")
-    axes[1].set_ylabel("max |rail head lateral\ndisplacement| (mm)")
-    axes[2].set_ylabel("max wheel load P (kN)")
-    axes[2].set_xlabel("time (s)")
+        for ax, (key, _) in zip(axes, panels):
+            ax.plot(t, [r[f"v{v}_{key}"] for r in rows], label=f"vehicle {v}")
+    for ax, (_, label) in zip(axes, panels):
+        ax.set_ylabel(label)
+    axes[-1].set_xlabel("time (s)")
     axes[0].legend(fontsize=8)
-    axes[0].set_title(f"Elastic track under the focused vehicles - {title}")
+    axes[0].set_title(title)
     fig.tight_layout()
-    fig.savefig(out / "rail_displacement.png", dpi=120)
+    fig.savefig(path, dpi=120)
     plt.close(fig)
 
 
