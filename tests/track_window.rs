@@ -4,6 +4,8 @@
 //! in the elements per bay and the window margin, the time stepping against the static solve,
 //! and a window that follows a moving load against a long fixed one.
 
+mod common;
+
 use std::f64::consts::PI;
 use std::path::Path;
 
@@ -281,7 +283,9 @@ fn receptance_peaks_at_pinned_pinned_and_track_resonance() {
     let w = window(&p, 24, 2);
     let x_mid = centre(&w) + 0.3;
     let f_track = peak_frequency(|f| receptance(&w, x_mid, f), 20.0, 400.0, 5.0);
-    println!("track resonance {f_track:.1} Hz");
+    let expected_track = common::layered_cut_on(&p);
+    println!("track resonance {f_track:.1} Hz vs the layered cut-on {expected_track:.1} Hz");
+    assert!((f_track / expected_track - 1.0).abs() < 0.25);
     assert!((20.0..150.0).contains(&f_track));
 }
 

@@ -304,3 +304,37 @@ pub fn model_with_gear(gear_toml: &str, count: usize) -> Model {
     let _ = std::fs::remove_dir_all(&dir);
     Model::new(Arc::new(config))
 }
+
+/// Lowest natural frequency of the smeared track at zero wavenumber (where the infinite rail's
+/// receptance has its low-frequency peak): rail m, sleepers M_s/a and ballast M_b/a per metre,
+/// chained by k_p/a, k_b/a and k_f/a; the three-mass chain's lowest eigenvalue by bisection on
+/// the characteristic determinant. [Hz]
+pub fn layered_cut_on(p: &heavy_haul_train::track::TrackParams) -> f64 {
+    use std::f64::consts::PI;
+    let a = p.sleeper.spacing;
+    let (m1, m2, m3) = (
+        p.rail.mass_per_length,
+        p.sleeper.half_mass / a,
+        p.ballast.mass / a,
+    );
+    let (k1, k2, k3) = (
+        p.pad.stiffness / a,
+        p.ballast.stiffness / a,
+        p.subgrade.stiffness / a,
+    );
+    let det = |w2: f64| {
+        let (a11, a22, a33) = (k1 - m1 * w2, k1 + k2 - m2 * w2, k2 + k3 - m3 * w2);
+        a11 * (a22 * a33 - k2 * k2) - k1 * k1 * a33
+    };
+    let (mut lo, mut hi) = (0.0, (2.0 * PI * 100.0).powi(2));
+    assert!(det(lo) * det(hi) < 0.0);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if det(lo) * det(mid) <= 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    (0.5 * (lo + hi)).sqrt() / (2.0 * PI)
+}
