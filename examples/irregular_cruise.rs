@@ -9,7 +9,7 @@ use common::*;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let elastic = args.get(1).map_or(true, |a| a != "rigid");
+    let elastic = args.get(1).is_none_or(|a| a != "rigid");
     let seconds: f64 = args.get(2).map_or(15.0, |s| s.parse().expect("seconds"));
     let mut m = default_model_3d();
     m.set_track_elastic(elastic);
