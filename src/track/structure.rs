@@ -125,19 +125,18 @@ impl StructureBuilder {
             row_start,
             column,
             values,
-            factor: Vec::new(),
-            inverse_diagonal: Vec::new(),
+            factor: BandedFactor::default(),
             damping_stiffness: Vec::new(),
             u: vec![0.0; n],
             v: vec![0.0; n],
             a: vec![0.0; n],
             rhs: vec![0.0; n],
         };
-        s.factor = s.banded(|[m, c, k]| m + GAMMA * h * c + BETA * h * h * k);
-        banded_cholesky(&mut s.factor, n, hbw);
-        s.inverse_diagonal = (0..n)
-            .map(|i| 1.0 / s.factor[i * (hbw + 1) + hbw])
-            .collect();
+        s.factor = BandedFactor::new(
+            s.banded(|[m, c, k]| m + GAMMA * h * c + BETA * h * h * k),
+            n,
+            hbw,
+        );
         s.damping_stiffness = s.values.iter().map(|&[_, c, k]| [c, k]).collect();
         s
     }
@@ -154,10 +153,8 @@ pub struct LinearStructure {
     row_start: Vec<usize>,
     column: Vec<u32>,
     values: Vec<[f64; 3]>,
-    /// Cholesky factor L of S, row-major band: `factor[i·(b+1) + b − (i − j)]` = L_ij.
-    factor: Vec<f64>,
-    /// 1 / L_ii (the solves multiply instead of dividing).
-    inverse_diagonal: Vec<f64>,
+    /// Cholesky factor of S.
+    factor: BandedFactor,
     /// [C, K] of `values`, in the same order: what the step reads.
     damping_stiffness: Vec<[f64; 2]>,
     /// Displacement, velocity, acceleration.
@@ -232,14 +229,7 @@ impl LinearStructure {
     /// One Newmark step of h under the load `f` (held at the step's end value; a step mean
     /// for the track's use).
     pub fn step(&mut self, f: &[f64]) {
-        let (h, n) = (self.h, self.n);
-        let (bh2, gh) = (BETA * h * h, GAMMA * h);
-        let (pu, pv) = ((0.5 - BETA) * h * h, (1.0 - GAMMA) * h);
-        // Predictors ũ = u + h v + (½ − β) h² a, ṽ = v + (1 − γ) h a, kept in u and v.
-        for i in 0..n {
-            self.u[i] += h * self.v[i] + pu * self.a[i];
-            self.v[i] += pv * self.a[i];
-        }
+        self.predict();
         for (i, (r, &fi)) in self.rhs.iter_mut().zip(f).enumerate() {
             let mut sum = fi;
             for e in self.row_start[i]..self.row_start[i + 1] {
@@ -249,18 +239,34 @@ impl LinearStructure {
             }
             *r = sum;
         }
-        solve_with_inverse_diagonal(
-            &self.factor,
-            &self.inverse_diagonal,
-            self.n,
-            self.hbw,
-            &mut self.rhs,
-        );
-        for i in 0..n {
-            let a = self.rhs[i];
-            self.u[i] += bh2 * a;
-            self.v[i] += gh * a;
-            self.a[i] = a;
+        self.factor.solve(&mut self.rhs);
+        self.correct();
+    }
+
+    /// Newmark's predictors ũ = u + h v + (½ − β) h² a, ṽ = v + (1 − γ) h a, in u and v.
+    fn predict(&mut self) {
+        let h = self.h;
+        let (pu, pv) = ((0.5 - BETA) * h * h, (1.0 - GAMMA) * h);
+        for ((u, v), a) in self.u.iter_mut().zip(self.v.iter_mut()).zip(&self.a) {
+            *u += h * *v + pu * a;
+            *v += pv * a;
+        }
+    }
+
+    /// Newmark's correctors with the new acceleration, which the solve left in `rhs`.
+    fn correct(&mut self) {
+        let h = self.h;
+        let (bh2, gh) = (BETA * h * h, GAMMA * h);
+        for (((u, v), a), &new) in self
+            .u
+            .iter_mut()
+            .zip(self.v.iter_mut())
+            .zip(self.a.iter_mut())
+            .zip(&self.rhs)
+        {
+            *u += bh2 * new;
+            *v += gh * new;
+            *a = new;
         }
     }
 
@@ -269,16 +275,9 @@ impl LinearStructure {
     /// equal two separate steps; the pass reads the matrices and the factor once.
     pub fn step_twin(&mut self, twin: &mut LinearStructure, f: &[f64], g: &[f64]) {
         debug_assert!(self.n == twin.n && self.hbw == twin.hbw && self.h == twin.h);
-        let (h, n) = (self.h, self.n);
-        let (bh2, gh) = (BETA * h * h, GAMMA * h);
-        let (pu, pv) = ((0.5 - BETA) * h * h, (1.0 - GAMMA) * h);
-        for s in [&mut *self, &mut *twin] {
-            for i in 0..n {
-                s.u[i] += h * s.v[i] + pu * s.a[i];
-                s.v[i] += pv * s.a[i];
-            }
-        }
-        for i in 0..n {
+        self.predict();
+        twin.predict();
+        for i in 0..self.n {
             let (mut r, mut q) = (f[i], g[i]);
             for e in self.row_start[i]..self.row_start[i + 1] {
                 let j = self.column[e] as usize;
@@ -289,48 +288,17 @@ impl LinearStructure {
             self.rhs[i] = r;
             twin.rhs[i] = q;
         }
-        // Both triangular solves, the two right-hand sides side by side.
-        let (b, w) = (self.hbw, self.hbw + 1);
-        let (x, y) = (&mut self.rhs, &mut twin.rhs);
-        for i in 0..n {
-            let j0 = i.saturating_sub(b);
-            let row = &self.factor[i * w + b - (i - j0)..i * w + b];
-            let (mut sx, mut sy) = (0.0, 0.0);
-            for (k, l) in row.iter().enumerate() {
-                sx += l * x[j0 + k];
-                sy += l * y[j0 + k];
-            }
-            x[i] = (x[i] - sx) * self.inverse_diagonal[i];
-            y[i] = (y[i] - sy) * self.inverse_diagonal[i];
-        }
-        for i in (0..n).rev() {
-            x[i] *= self.inverse_diagonal[i];
-            y[i] *= self.inverse_diagonal[i];
-            let (xi, yi) = (x[i], y[i]);
-            let j0 = i.saturating_sub(b);
-            let row = &self.factor[i * w + b - (i - j0)..i * w + b];
-            for (k, l) in row.iter().enumerate() {
-                x[j0 + k] -= l * xi;
-                y[j0 + k] -= l * yi;
-            }
-        }
-        for s in [&mut *self, &mut *twin] {
-            for i in 0..n {
-                let a = s.rhs[i];
-                s.u[i] += bh2 * a;
-                s.v[i] += gh * a;
-                s.a[i] = a;
-            }
-        }
+        self.factor.solve_pair(&mut self.rhs, &mut twin.rhs);
+        self.correct();
+        twin.correct();
     }
 
     /// Static equilibrium K u = f (velocities and accelerations zero). Factors K: for
     /// initialisation and tests, not for the time loop (it allocates).
     pub fn set_static(&mut self, f: &[f64]) {
-        let mut k = self.banded(|[_, _, k]| k);
-        banded_cholesky(&mut k, self.n, self.hbw);
+        let k = BandedFactor::new(self.banded(|[_, _, k]| k), self.n, self.hbw);
         self.u.copy_from_slice(f);
-        banded_solve(&k, self.n, self.hbw, &mut self.u);
+        k.solve(&mut self.u);
         self.v.iter_mut().for_each(|x| *x = 0.0);
         self.a.iter_mut().for_each(|x| *x = 0.0);
     }
@@ -344,7 +312,7 @@ impl LinearStructure {
             b[d] += w;
         }
         let rhs = b.clone();
-        banded_solve(&self.factor, self.n, self.hbw, &mut b);
+        self.factor.solve(&mut b);
         BETA * self.h * self.h * rhs.iter().zip(&b).map(|(r, x)| r * x).sum::<f64>()
     }
 
@@ -394,65 +362,94 @@ impl LinearStructure {
     }
 }
 
-/// In-place Cholesky factorisation of a symmetric positive definite band (layout of
-/// [`LinearStructure::factor`]).
-fn banded_cholesky(band: &mut [f64], n: usize, b: usize) {
-    let w = b + 1;
-    for i in 0..n {
-        let j0 = i.saturating_sub(b);
-        for j in j0..=i {
-            // L_ij = (A_ij − Σ_{k<j} L_ik L_jk) / L_jj, over the columns both rows reach.
-            let k0 = j0.max(j.saturating_sub(b));
-            let mut s = band[i * w + b - (i - j)];
-            for k in k0..j {
-                s -= band[i * w + b - (i - k)] * band[j * w + b - (j - k)];
+/// The Cholesky factor L Lᵀ of a symmetric positive definite band matrix, with the reciprocals
+/// of its diagonal (the solves multiply instead of dividing).
+#[derive(Debug, Clone, Default)]
+struct BandedFactor {
+    n: usize,
+    /// Half bandwidth b.
+    hbw: usize,
+    /// L, row-major band: `band[i·(b+1) + b − (i − j)]` = L_ij.
+    band: Vec<f64>,
+    /// 1 / L_ii.
+    inverse_diagonal: Vec<f64>,
+}
+
+impl BandedFactor {
+    /// Factors the band (the lower triangle of A in the layout of `band`) in place.
+    fn new(mut band: Vec<f64>, n: usize, b: usize) -> BandedFactor {
+        let w = b + 1;
+        for i in 0..n {
+            let j0 = i.saturating_sub(b);
+            for j in j0..=i {
+                // L_ij = (A_ij − Σ_{k<j} L_ik L_jk) / L_jj, over the columns both rows reach.
+                let k0 = j0.max(j.saturating_sub(b));
+                let mut s = band[i * w + b - (i - j)];
+                for k in k0..j {
+                    s -= band[i * w + b - (i - k)] * band[j * w + b - (j - k)];
+                }
+                if j == i {
+                    assert!(s > 0.0, "track matrix not positive definite at dof {i}");
+                    band[i * w + b] = s.sqrt();
+                } else {
+                    band[i * w + b - (i - j)] = s / band[j * w + b];
+                }
             }
-            if j == i {
-                assert!(s > 0.0, "track matrix not positive definite at dof {i}");
-                band[i * w + b] = s.sqrt();
-            } else {
-                band[i * w + b - (i - j)] = s / band[j * w + b];
+        }
+        let inverse_diagonal = (0..n).map(|i| 1.0 / band[i * w + b]).collect();
+        BandedFactor {
+            n,
+            hbw: b,
+            band,
+            inverse_diagonal,
+        }
+    }
+
+    /// Row i of L left of the diagonal, and its first column.
+    fn row(&self, i: usize) -> (usize, &[f64]) {
+        let (b, w) = (self.hbw, self.hbw + 1);
+        let j0 = i.saturating_sub(b);
+        (j0, &self.band[i * w + b - (i - j0)..i * w + b])
+    }
+
+    /// Solves L Lᵀ x = rhs in place.
+    fn solve(&self, x: &mut [f64]) {
+        for i in 0..self.n {
+            let (j0, row) = self.row(i);
+            let s: f64 = row.iter().zip(&x[j0..i]).map(|(l, y)| l * y).sum();
+            x[i] = (x[i] - s) * self.inverse_diagonal[i];
+        }
+        for i in (0..self.n).rev() {
+            x[i] *= self.inverse_diagonal[i];
+            let xi = x[i];
+            let (j0, row) = self.row(i);
+            for (xj, l) in x[j0..i].iter_mut().zip(row) {
+                *xj -= l * xi;
             }
         }
     }
-}
 
-/// Solves L Lᵀ x = rhs in place with the factor of [`banded_cholesky`].
-fn banded_solve(band: &[f64], n: usize, b: usize, x: &mut [f64]) {
-    let w = b + 1;
-    for i in 0..n {
-        let j0 = i.saturating_sub(b);
-        let row = &band[i * w + b - (i - j0)..i * w + b];
-        let s: f64 = row.iter().zip(&x[j0..i]).map(|(l, y)| l * y).sum();
-        x[i] = (x[i] - s) / band[i * w + b];
-    }
-    for i in (0..n).rev() {
-        x[i] /= band[i * w + b];
-        let xi = x[i];
-        let j0 = i.saturating_sub(b);
-        let row = &band[i * w + b - (i - j0)..i * w + b];
-        for (xj, l) in x[j0..i].iter_mut().zip(row) {
-            *xj -= l * xi;
+    /// [`solve`](Self::solve) for two right-hand sides side by side: one pass over L.
+    fn solve_pair(&self, x: &mut [f64], y: &mut [f64]) {
+        for i in 0..self.n {
+            let (j0, row) = self.row(i);
+            let (mut sx, mut sy) = (0.0, 0.0);
+            for (k, l) in row.iter().enumerate() {
+                sx += l * x[j0 + k];
+                sy += l * y[j0 + k];
+            }
+            x[i] = (x[i] - sx) * self.inverse_diagonal[i];
+            y[i] = (y[i] - sy) * self.inverse_diagonal[i];
         }
-    }
-}
-
-/// [`banded_solve`] with the diagonal's reciprocals precomputed: the time loop's solve.
-fn solve_with_inverse_diagonal(band: &[f64], inverse: &[f64], n: usize, b: usize, x: &mut [f64]) {
-    let w = b + 1;
-    for i in 0..n {
-        let j0 = i.saturating_sub(b);
-        let row = &band[i * w + b - (i - j0)..i * w + b];
-        let s: f64 = row.iter().zip(&x[j0..i]).map(|(l, y)| l * y).sum();
-        x[i] = (x[i] - s) * inverse[i];
-    }
-    for i in (0..n).rev() {
-        x[i] *= inverse[i];
-        let xi = x[i];
-        let j0 = i.saturating_sub(b);
-        let row = &band[i * w + b - (i - j0)..i * w + b];
-        for (xj, l) in x[j0..i].iter_mut().zip(row) {
-            *xj -= l * xi;
+        for i in (0..self.n).rev() {
+            x[i] *= self.inverse_diagonal[i];
+            y[i] *= self.inverse_diagonal[i];
+            let (xi, yi) = (x[i], y[i]);
+            let (j0, row) = self.row(i);
+            for (k, l) in row.iter().enumerate() {
+                x[j0 + k] -= l * xi;
+                y[j0 + k] -= l * yi;
+            }
         }
     }
 }

@@ -686,13 +686,12 @@ impl FocusGroup {
             // step compliance), so the vertical coupling is implicit at the contact. The free
             // motion is the extrapolated one less the response to the last step's force,
             // which the extrapolation carries (a static state sees exactly its deflection).
-            // The vertical rail velocity enters the lateral slip on the contact angle; the
-            // centre line follows the mean lateral motion of the two heads (track frame +y
-            // right = vehicle −y), but not its rate: in the creepages the rails' lateral
-            // velocity would be the creep damper f₂₂/V against a rail of ≈ 10 kg effective
-            // mass at this step (module documentation).
             // The loaded element's own static give (the element clamped at its nodes) adds in
-            // series, so the deflection is exact at any position between the nodes.
+            // series, so the deflection is exact at any position between the nodes. The
+            // vertical rail velocity enters the lateral slip on the contact angle; the centre
+            // line follows the mean lateral motion of the two heads (track frame +y right =
+            // vehicle −y), but not its rate, which in the creepages would be the creep damper
+            // f₂₂/V against a rail of ≈ 10 kg effective mass at this step (module docs).
             let (c, local) = (track.compliance_at(x), track.window.element_compliance(x));
             for (i, p) in points.iter().enumerate() {
                 let last = track.loads[2 * w + i].vertical;
@@ -784,17 +783,16 @@ fn check_window(p: &TrackParams) -> Result<(), ConfigError> {
             w.margin
         )));
     }
-    if !(1..=8).contains(&w.lateral_step_ratio) {
-        return Err(err(format!(
-            "track '{}': [moving_window] field 'lateral_step_ratio' must be 1 to 8, got {}",
-            p.name, w.lateral_step_ratio
-        )));
-    }
-    if !(1..=8).contains(&w.elements_per_bay) {
-        return Err(err(format!(
-            "track '{}': [moving_window] field 'elements_per_bay' must be 1 to 8, got {}",
-            p.name, w.elements_per_bay
-        )));
+    for (field, value) in [
+        ("lateral_step_ratio", w.lateral_step_ratio),
+        ("elements_per_bay", w.elements_per_bay),
+    ] {
+        if !(1..=8).contains(&value) {
+            return Err(err(format!(
+                "track '{}': [moving_window] field '{field}' must be 1 to 8, got {value}",
+                p.name
+            )));
+        }
     }
     Ok(())
 }
