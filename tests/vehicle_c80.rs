@@ -4,7 +4,7 @@
 use heavy_haul_train::config::default_resource_dir;
 use heavy_haul_train::train::GRAVITY;
 use heavy_haul_train::vehicle::assembly::{contact_geometry, ContactSetting, RailSetting};
-use heavy_haul_train::vehicle::c80::{c80, CAR_BODY, SIDE_FRAMES};
+use heavy_haul_train::vehicle::c80::{c80, CAR_BODY, SIDE_FRAMES, WHEELSETS};
 use heavy_haul_train::vehicle::multibody::{
     FrameInputs, Multibody, MultibodyState, ROLL, Y, YAW, Z,
 };
@@ -91,5 +91,52 @@ fn centred_wagon_runs_straight() {
     for [l, r] in SIDE_FRAMES {
         assert!((q[l][Y] + q[r][Y]).abs() < 1e-12 && (q[l][ROLL] + q[r][ROLL]).abs() < 1e-12);
         assert!((q[l][Z] - q[r][Z]).abs() < 1e-12);
+    }
+}
+
+/// On a straight track laid at a small heading θ to the frame (an alignment irregularity's
+/// local slope), the wagon turned by θ with it rolls along the line without lateral creep: the
+/// rails do not move, so a wheelset that follows the line (ẏ = V·θ, ψ = θ) slips on neither.
+/// After 1 s at 20 m/s (θ = 2 mrad) the line has moved 40 mm sideways and every wheelset stays
+/// on it within 50 µm and at its heading within 50 µrad (measured: 2–27 µm, 2–11 µrad; zero to
+/// rounding at θ = 0). Before the fix of issue 3 (the line's rate entered the creepage but its
+/// heading not the yaw) the spurious creepage −θ left the leading wheelset 1.27 mm off the line
+/// and 1.85 mrad off its heading.
+#[test]
+fn issue_3_wagon_rolls_along_a_skewed_track_without_creep() {
+    use heavy_haul_train::vehicle::multibody::{CentreLine, X};
+    let (mut mb, _) = wagon();
+    let (speed, theta) = (20.0, 2e-3);
+    mb.frames[0] = FrameInputs {
+        speed,
+        ..Default::default()
+    };
+    // Turn the whole wagon rigidly by θ about the frame's origin.
+    let x0: Vec<f64> = mb.bodies().iter().map(|b| b.position[X]).collect();
+    for (q, x) in mb.state_mut().q.iter_mut().zip(&x0) {
+        q[Y] += theta * x;
+        q[YAW] += theta;
+    }
+    for q in mb.state_mut().v.iter_mut() {
+        q[Y] = speed * theta;
+    }
+    let h = 1e-4;
+    for k in 0..10_000 {
+        let t = (k as f64 + 0.5) * h;
+        for (w, &body) in WHEELSETS.iter().enumerate() {
+            mb.track_shift[w] = CentreLine {
+                offset: theta * (x0[body] + speed * t),
+                rate: speed * theta,
+                heading: theta,
+            };
+        }
+        mb.step(h).unwrap();
+    }
+    let t = 1.0;
+    for &body in &WHEELSETS {
+        let q = mb.state().q[body];
+        let line = theta * (x0[body] + speed * t);
+        assert!((q[Y] - line).abs() < 5e-5, "y {} vs line {line}", q[Y]);
+        assert!((q[YAW] - theta).abs() < 5e-5, "yaw {}", q[YAW]);
     }
 }

@@ -52,7 +52,7 @@ use super::assembly::{contact_geometry, Assembly, ContactSetting, RailSetting, V
 use super::c80::c80;
 use super::contact::ContactGeometry;
 use super::hxd1::hxd1;
-use super::multibody::{Coupler, FrameInputs, Multibody, MultibodyState};
+use super::multibody::{CentreLine, Coupler, FrameInputs, Multibody, MultibodyState, X};
 use super::params::{CouplerParams3d, LocomotiveSection, WagonK6};
 use crate::config::ConfigError;
 use crate::coupler::swing::DraftKey;
@@ -123,6 +123,9 @@ pub struct FocusGroup {
     initial: MultibodyState,
     /// Longitudinal position of each wheelset relative to its vehicle's centre [m].
     wheelset_offset: Vec<f64>,
+    /// For each system coupler with a single-mass end: the local vehicle it is coupled to and
+    /// the position of the single-mass end's draft key relative to that vehicle's centre [m].
+    neighbour_key_at: Vec<Option<(usize, f64)>>,
     /// The elastic track under the group (None when the formation names no track).
     track: Option<GroupTrack>,
 }
@@ -498,8 +501,13 @@ impl FocusGroup {
         let first = members[0];
         let last = *members.last().unwrap();
         // Coupler ahead of the group (a single-mass vehicle in front).
+        // Per system coupler with a single-mass end: (local vehicle, its end, the distance from
+        // that end's body centre to the neighbour's key, forward +).
+        let mut neighbour_ends = Vec::new();
         if first > 0 {
             let end = parts[0].front;
+            let ahead = end.key.from_cg + end.key.coupler_length + neighbour_length[0];
+            neighbour_ends.push(Some((0, end, ahead)));
             couplers.push(Coupler {
                 index: first - 1,
                 front: None,
@@ -522,14 +530,18 @@ impl FocusGroup {
                     vertical: vertical(params),
                 });
                 roles.push(CouplerRole::Train(members[local] - 1));
+                neighbour_ends.push(None);
             }
             for c in &part.internal_couplers {
                 couplers.push(*c);
                 roles.push(CouplerRole::Drawbar { local });
+                neighbour_ends.push(None);
             }
         }
         if last < n_couplers {
             let end = parts.last().unwrap().rear;
+            let behind = end.key.from_cg + end.key.coupler_length + neighbour_length[1];
+            neighbour_ends.push(Some((parts.len() - 1, end, -behind)));
             couplers.push(Coupler {
                 index: last,
                 front: Some(end),
@@ -553,6 +565,10 @@ impl FocusGroup {
             wheelsets.extend(part.wheelsets);
             guess_q.extend(part.guess);
         }
+        let neighbour_key_at = neighbour_ends
+            .into_iter()
+            .map(|e| e.map(|(local, end, d)| (local, bodies[end.body].position[X] + d)))
+            .collect();
         let n = bodies.len();
         let mut system = Multibody::new(bodies, elements, wheelsets, couplers);
         system.settle(MultibodyState {
@@ -569,6 +585,7 @@ impl FocusGroup {
             coupler_role: roles,
             initial,
             wheelset_offset,
+            neighbour_key_at,
             car_bodies,
             track: None,
         })
@@ -679,7 +696,7 @@ impl FocusGroup {
             let rails = &mut self.system.rails[w];
             if !add {
                 *rails = Default::default();
-                self.system.track_shift[w] = [0.0; 2];
+                self.system.track_shift[w] = CentreLine::default();
             }
             // The wheel sees the rail's free motion to the step's middle plus its immediate
             // response to the wheel's own force (the Hertz spring in series with the rail's
@@ -701,7 +718,8 @@ impl FocusGroup {
                 track.points[w][i].vertical += local * last;
             }
             let mean = |f: fn(&RailPoint) -> f64| 0.5 * (f(&points[0]) + f(&points[1]));
-            self.system.track_shift[w][0] -= mean(|p| p.lateral) + ahead * mean(|p| p.lateral_rate);
+            self.system.track_shift[w].offset -=
+                mean(|p| p.lateral) + ahead * mean(|p| p.lateral_rate);
         }
         self.track = Some(track);
     }
@@ -726,8 +744,8 @@ impl FocusGroup {
     /// wheelset's track position, its rate from the slope times the speed (central difference
     /// over one grid spacing). Vertical: the rail top rises by the irregularity, i.e. it
     /// "moves down" by −z in the contact's downward convention. Lateral: the wheelset sees the
-    /// centre line shifted by the alignment; the gauge variation is not resolved (the contact
-    /// tables are at the nominal gauge).
+    /// centre line shifted and turned by the alignment ([`CentreLine`]); the gauge variation is
+    /// not resolved (the contact tables are at the nominal gauge).
     fn set_irregularity(&mut self, track: &TrackIrregularity, drive: &[VehicleDrive], back: f64) {
         let dx = track.sample_spacing().max(1e-3);
         for (w, &local) in self.wheelset_vehicle.iter().enumerate() {
@@ -748,7 +766,31 @@ impl FocusGroup {
             let rails = &mut self.system.rails[w];
             rails.displacement = [-value(1), -value(3)];
             rails.velocity = [-rate(1), -rate(3)];
-            self.system.track_shift[w] = [0.5 * (value(0) + value(2)), 0.5 * (rate(0) + rate(2))];
+            let rate = 0.5 * (rate(0) + rate(2));
+            self.system.track_shift[w] = CentreLine {
+                offset: 0.5 * (value(0) + value(2)),
+                rate,
+                heading: if v > 0.0 { rate / v } else { 0.0 },
+            };
+        }
+        // A single-mass neighbour runs on the centre line where its key is: alignment and
+        // vertical profile (up), the cross-level and gauge cancelling there.
+        for (c, at_key) in self.neighbour_key_at.iter().enumerate() {
+            let Some((local, offset)) = *at_key else {
+                continue;
+            };
+            let d = &drive[self.vehicles[local]];
+            let v = d.frame.speed;
+            let x = d.position - v * back + offset;
+            let (fade, fade_slope) = run_in(d.travelled - v * back + offset);
+            let centre = |x: f64| {
+                let i = track.at(x);
+                [i.alignment, i.vertical]
+            };
+            let (here, ahead, behind) = (centre(x), centre(x + dx), centre(x - dx));
+            let rate =
+                |k: usize| v * (fade * (ahead[k] - behind[k]) / (2.0 * dx) + fade_slope * here[k]);
+            self.system.neighbour_track[c] = [fade * here[0], fade * here[1], rate(0), rate(1)];
         }
     }
 
@@ -1021,7 +1063,7 @@ impl FocusedTrain {
                     *r = Default::default();
                 }
                 for s in g.system.track_shift.iter_mut() {
-                    *s = [0.0; 2];
+                    *s = CentreLine::default();
                 }
             }
         }
@@ -1063,7 +1105,10 @@ impl FocusedTrain {
                         *r = Default::default();
                     }
                     for s in g.system.track_shift.iter_mut() {
-                        *s = [0.0; 2];
+                        *s = CentreLine::default();
+                    }
+                    for s in g.system.neighbour_track.iter_mut() {
+                        *s = [0.0; 4];
                     }
                 }
             }

@@ -236,7 +236,8 @@ pub struct CouplerEnd {
 
 /// A coupler between the rear draft key of a front vehicle and the front draft key of a rear
 /// vehicle (MODEL.md §4). An end that is `None` belongs to a single-mass vehicle: its draft key
-/// stays on the track centre line (y = φ = ψ = 0), at the height of the coupler.
+/// stays on the track centre line (φ = ψ = 0), at the height of the coupler; on an irregular
+/// track the centre line there is [`Multibody::neighbour_track`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Coupler {
     /// Index of the connection in the train (coupler j between vehicles j and j+1, 0-based).
@@ -261,6 +262,22 @@ pub struct CouplerOutput {
     pub lateral_force: f64,
     /// Vertical force between the heads [N] (+: the rear head pushes the front one up).
     pub vertical_force: f64,
+}
+
+/// The track centre line's lateral position under a wheelset, in the vehicle frame (+y left).
+///
+/// An alignment irregularity shifts and turns the line but does not move the rails: with the
+/// wheelset's offset y − a and yaw ψ − a' from the line, its lateral creepage
+/// (ẏ − V·a')/V − (ψ − a') = ẏ/V − ψ is its slip on the still rail. Rails that move (the
+/// elastic track) shift the offset alone.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct CentreLine {
+    /// Lateral offset a [m].
+    pub offset: f64,
+    /// Its rate as the wheelset passes, V·da/dx [m/s].
+    pub rate: f64,
+    /// The line's heading da/dx [rad] (the yaw of a wheelset rolling along it).
+    pub heading: f64,
 }
 
 /// Inputs held through a step.
@@ -307,9 +324,14 @@ pub struct Multibody {
     pub rails: Vec<RailMotion>,
     /// Frame inputs of each vehicle of the system (input).
     pub frames: Vec<FrameInputs>,
-    /// Lateral offset of the track centre line under each wheelset and its rate [m, m/s]
-    /// (input: the alignment irregularity; zero on a perfect track).
-    pub track_shift: Vec<[f64; 2]>,
+    /// The track centre line under each wheelset (input: the alignment irregularity and the
+    /// rails' lateral motion; straight on a perfect rigid track).
+    pub track_shift: Vec<CentreLine>,
+    /// The track centre line under the draft key of each coupler's single-mass end: lateral
+    /// and vertical (up) offsets and their rates [m, m, m/s, m/s] (input: the irregularity
+    /// there, which the single-mass vehicle follows; zero on a perfect track and for a coupler
+    /// between two bodies of the system).
+    pub neighbour_track: Vec<[f64; 4]>,
     state: MultibodyState,
     wheel_forces: Vec<WheelsetForces>,
     coupler_outputs: Vec<CouplerOutput>,
@@ -378,7 +400,8 @@ impl Multibody {
             coupler_force: vec![0.0; nc],
             rails: vec![RailMotion::default(); nw],
             frames: vec![FrameInputs::default(); vehicles],
-            track_shift: vec![[0.0; 2]; nw],
+            track_shift: vec![CentreLine::default(); nw],
+            neighbour_track: vec![[0.0; 4]; nc],
             state: zeros(n),
             wheel_forces: vec![WheelsetForces::default(); nw],
             coupler_outputs: vec![CouplerOutput::default(); nc],
@@ -591,16 +614,19 @@ impl Multibody {
         for (w, slot) in self.wheelsets.iter().enumerate() {
             let (q, v) = (&s.q[slot.body], &s.v[slot.body]);
             let speed = self.frames[self.bodies[slot.body].vehicle].speed;
-            let [shift, shift_rate] = self.track_shift[w];
+            // The contact sees the wheelset relative to the local track: its offset from the
+            // centre line and its yaw from the line's heading. Rolling along a shifted line
+            // (ẏ = V·a', ψ = a') is then free of lateral creep, as kinematics demands.
+            let line = self.track_shift[w];
             let pose = WheelsetPose {
-                y: q[Y] - shift,
+                y: q[Y] - line.offset,
                 z: q[Z],
                 roll: q[ROLL],
-                yaw: q[YAW],
+                yaw: q[YAW] - line.heading,
             };
             let rates = WheelsetRates {
                 speed: speed + v[X],
-                lateral: v[Y] - shift_rate,
+                lateral: v[Y] - line.rate,
                 vertical: v[Z],
                 roll: v[ROLL],
                 yaw: v[YAW],
@@ -642,8 +668,12 @@ impl Multibody {
     ) {
         for (j, c) in self.couplers.iter().enumerate() {
             let f_c = self.coupler_force[j];
-            let end_q = |end: &Option<CouplerEnd>| end.map_or([0.0; 6], |e| s.q[e.body]);
-            let end_v = |end: &Option<CouplerEnd>| end.map_or([0.0; 6], |e| s.v[e.body]);
+            let [y, z, y_rate, z_rate] = self.neighbour_track[j];
+            let end_q =
+                |end: &Option<CouplerEnd>| end.map_or([0.0, y, z, 0.0, 0.0, 0.0], |e| s.q[e.body]);
+            let end_v = |end: &Option<CouplerEnd>| {
+                end.map_or([0.0, y_rate, z_rate, 0.0, 0.0, 0.0], |e| s.v[e.body])
+            };
             let (q1, q2) = (end_q(&c.front), end_q(&c.rear));
             let (v1, v2) = (end_v(&c.front), end_v(&c.rear));
             let (k1, k2) = (
