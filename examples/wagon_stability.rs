@@ -42,6 +42,8 @@ fn wagon(overrides: &[String]) -> Multibody {
         gauge_height: 0.016,
         table_half_width: 14e-3,
         table_step: 0.05e-3,
+        gauge_widenings: Vec::new(),
+        gauge_table_step: 1e-4,
     };
     let g = contact_geometry(&dir, &w.wheel.profile, w.wheel.back_to_back, 0.42, &rails).unwrap();
     let a = c80(&w, &c, g, &ContactSetting { friction: 0.3 });

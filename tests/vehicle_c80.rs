@@ -18,6 +18,8 @@ fn rails() -> RailSetting {
         gauge_height: 0.016,
         table_half_width: 14e-3,
         table_step: 0.05e-3,
+        gauge_widenings: Vec::new(),
+        gauge_table_step: 1e-4,
     }
 }
 

@@ -87,6 +87,7 @@ fn rigid_rails_reproduce_the_rigid_element_and_the_step_is_checked() {
         displacement: [1e-4, 0.0],
         velocity: [0.0; 2],
         compliance: [0.0; 2],
+        gauge_widening: 0.0,
     };
     let a = ws.contact().contact_state(&pose, &rates).unwrap();
     let b = ws

@@ -31,7 +31,23 @@ pub struct RailSetting {
     pub table_half_width: f64,
     /// Step of the contact tables [m].
     pub table_step: f64,
+    /// Gauge widenings besides the nominal gauge at which the contact tables are also solved
+    /// (negative: narrower) [m]; the contact interpolates between them under the gauge
+    /// irregularity and the rails' lateral deflection. Empty: the nominal gauge only.
+    #[serde(default)]
+    pub gauge_widenings: Vec<f64>,
+    /// Step of the widened gauges' contact tables [m] (coarser than `table_step` to save
+    /// build time; not used without `gauge_widenings`).
+    #[serde(default = "default_gauge_table_step")]
+    pub gauge_table_step: f64,
 }
+
+fn default_gauge_table_step() -> f64 {
+    1e-4
+}
+
+/// Largest gauge widening (or narrowing) of a contact table's gauge grid [m].
+pub const MAX_GAUGE_WIDENING: f64 = 0.02;
 
 /// Contact parameters common to all focused wheelsets.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -65,17 +81,42 @@ pub fn contact_geometry(
     cfg.flange_back = back_to_back;
     cfg.nominal_radius = radius;
     cfg.cant = RailCant::parse(&rails.cant).map_err(|e| err("cant", &e))?;
-    let model = ContactModel::new(&wheel, &rail, cfg).map_err(|e| err("contact model", &e))?;
+    let model =
+        ContactModel::new(&wheel, &rail, cfg.clone()).map_err(|e| err("contact model", &e))?;
     let kalker = KalkerTable::load(&resources.join("contact/kalker_linear_coefficients.toml"))
         .map_err(|e| err("Kalker table", &e))?;
+    let material = Material::default();
     let g = ContactGeometry::build(
         &model,
         rails.table_half_width,
         rails.table_step,
-        &Material::default(),
+        &material,
         &kalker,
     )
     .map_err(|e| err("tables", &e))?;
+    if rails.gauge_widenings.is_empty() {
+        return Ok(Arc::new(g));
+    }
+    let mut widened = Vec::with_capacity(rails.gauge_widenings.len());
+    for &w in &rails.gauge_widenings {
+        if !(w.is_finite() && w != 0.0 && w.abs() <= MAX_GAUGE_WIDENING) {
+            return Err(err(
+                "gauge_widenings",
+                &format!(
+                    "each must be non-zero and within ±{} mm, got {w} m",
+                    MAX_GAUGE_WIDENING * 1e3
+                ),
+            ));
+        }
+        let mut wide = cfg.clone();
+        wide.gauge += w;
+        let m = ContactModel::new(&wheel, &rail, wide)
+            .map_err(|e| err(&format!("contact model at gauge widening {w} m"), &e))?;
+        widened.push((w, m));
+    }
+    let g = g
+        .with_gauge_grid(&widened, rails.gauge_table_step, &material, &kalker)
+        .map_err(|e| err("gauge grid", &e))?;
     Ok(Arc::new(g))
 }
 

@@ -349,8 +349,18 @@ pub struct ContactGeometry {
     step: f64,
     /// Vehicle-frame yaw grid, ascending and symmetric about 0 (one entry 0 without yaw grid).
     yaws: Vec<f64>,
-    /// rows[k][i]: yaw yaws[k], wheelset at y_v = −i·step.
+    /// rows[k][i]: yaw yaws[k], wheelset at y_v = −i·step, on the nominal gauge.
     rows: Vec<Vec<WheelsetGeometry>>,
+    /// Gauge widenings of the gauge grid, ascending, 0 among them ([0] without a grid) [m].
+    widenings: Vec<f64>,
+    /// gauge_rows[g][k][i]: as `rows`, on the gauge widened by widenings[g] (empty without a
+    /// gauge grid; the nominal entry is a copy of `rows`).
+    gauge_rows: Vec<Vec<Vec<WheelsetGeometry>>>,
+    /// Track-frame axle height (z down) of the centred wheelset on the nominal gauge: the zero
+    /// of every row's height, so that a wider gauge lowers the wheelset [m].
+    z_centre: f64,
+    /// Lateral step of the gauge grid's rows [m].
+    gauge_step: f64,
     /// The track-frame tables the rows came from (wheelset displaced right), one per yaw.
     tables: Vec<ContactTable>,
     /// Half the distance between the contact points of the centred wheelset [m].
@@ -414,37 +424,118 @@ impl ContactGeometry {
         for &psi in yaws {
             // Vehicle y ≤ 0 is track y ≥ 0; vehicle yaw ψ is track yaw −ψ.
             let table = ContactTable::build(model, 0.0, y_max, step, -psi)?;
-            let mut k_rows = Vec::with_capacity(table.rows().len());
-            for c in table.rows() {
-                let patches = [
-                    patch_shape(model, c, Side::Right, material, kalker),
-                    patch_shape(model, c, Side::Left, material, kalker),
-                ];
-                k_rows.push(vehicle_frame_row(c, z_centre, patches));
-            }
-            rows.push(k_rows);
+            rows.push(vehicle_frame_rows(
+                model,
+                table.rows(),
+                z_centre,
+                material,
+                kalker,
+            ));
             tables.push(table);
         }
-        // The centred, unyawed row exactly symmetric: mean of itself and its mirror image.
-        let k0 = yaws.len() / 2;
-        let centre = rows[k0][0];
-        let mirror = centre.mirrored();
-        let mut sym = WheelsetGeometry::lerp(&centre, &mirror, 0.5);
-        sym.roll = 0.0;
-        sym.wheels[RIGHT] = WheelGeometry {
-            arm: -sym.wheels[LEFT].arm,
-            ..sym.wheels[LEFT]
-        };
-        rows[k0][0] = sym;
-        let centred = &rows[k0][0].wheels[LEFT];
+        symmetrise_centre(&mut rows[yaws.len() / 2][0]);
+        let centred = &rows[yaws.len() / 2][0].wheels[LEFT];
         Ok(Self {
             step,
             yaws: yaws.to_vec(),
             half_contact_distance: centred.arm,
             centred_radius: centred.radius,
             rows,
+            widenings: vec![0.0],
+            gauge_rows: Vec::new(),
+            z_centre,
+            gauge_step: step,
             tables,
         })
+    }
+
+    /// Adds a gauge grid: `widened` holds, for each gauge widening w ≠ 0 [m] (a narrowing is
+    /// negative), the contact model of the same wheel and rails with the gauge widened by w.
+    /// Their rows are solved every `step` [m] over this geometry's lateral range and at its yaw
+    /// grid (one thread per widening), their heights measured from the nominal centred wheelset;
+    /// [`lookup_in_gauge`](Self::lookup_in_gauge) then interpolates linearly between
+    /// neighbouring gauges. Widenings beyond the grid's ends are clamped to them.
+    pub fn with_gauge_grid(
+        mut self,
+        widened: &[(f64, ContactModel)],
+        step: f64,
+        material: &Material,
+        kalker: &KalkerTable,
+    ) -> Result<Self> {
+        let bad = |value: String, message: &str| WheelRailError::Parameter {
+            name: "gauge grid".into(),
+            value,
+            message: message.into(),
+        };
+        let y_max = self.y_max();
+        if !(step > 0.0 && step <= y_max) {
+            return Err(bad(
+                format!("step {step} m"),
+                "needs 0 < step ≤ the table's half-width",
+            ));
+        }
+        for (k, (w, _)) in widened.iter().enumerate() {
+            if !w.is_finite() || *w == 0.0 || widened[..k].iter().any(|(v, _)| v == w) {
+                return Err(bad(
+                    format!("{w}"),
+                    "widenings must be finite, non-zero and distinct",
+                ));
+            }
+        }
+        let n = (y_max / step + 1e-9).floor() as usize + 1;
+        let (yaws, z_centre) = (&self.yaws, self.z_centre);
+        let solve = |model: &ContactModel| -> Result<Vec<Vec<WheelsetGeometry>>> {
+            let mut by_yaw = Vec::with_capacity(yaws.len());
+            for &psi in yaws {
+                let solved = (0..n)
+                    .map(|i| model.solve(i as f64 * step, -psi))
+                    .collect::<Result<Vec<_>>>()?;
+                by_yaw.push(vehicle_frame_rows(
+                    model, &solved, z_centre, material, kalker,
+                ));
+            }
+            symmetrise_centre(&mut by_yaw[yaws.len() / 2][0]);
+            Ok(by_yaw)
+        };
+        let solved: Vec<Result<Vec<Vec<WheelsetGeometry>>>> = std::thread::scope(|scope| {
+            let handles: Vec<_> = widened
+                .iter()
+                .map(|(_, model)| scope.spawn(move || solve(model)))
+                .collect();
+            handles
+                .into_iter()
+                .map(|h| h.join().expect("a gauge table's thread panicked"))
+                .collect()
+        });
+        // The nominal gauge at the grid's step: from the nominal rows where the steps agree.
+        let nominal = if (step - self.step).abs() < 1e-15 {
+            self.rows.clone()
+        } else {
+            (0..self.yaws.len())
+                .map(|k| {
+                    (0..n)
+                        .map(|i| {
+                            lookup_row(&self.rows[k], self.step, i as f64 * step)
+                                .expect("inside the nominal table")
+                        })
+                        .collect()
+                })
+                .collect()
+        };
+        let mut grid = vec![(0.0, nominal)];
+        for ((w, _), rows) in widened.iter().zip(solved) {
+            grid.push((*w, rows?));
+        }
+        grid.sort_by(|a, b| a.0.total_cmp(&b.0));
+        self.widenings = grid.iter().map(|(w, _)| *w).collect();
+        self.gauge_rows = grid.into_iter().map(|(_, r)| r).collect();
+        self.gauge_step = step;
+        Ok(self)
+    }
+
+    /// The gauge widenings of the grid, ascending ([0] without one) [m].
+    pub fn gauge_widenings(&self) -> &[f64] {
+        &self.widenings
     }
 
     /// Half the distance between the contact points of the centred wheelset, s [m].
@@ -481,17 +572,49 @@ impl ContactGeometry {
     /// The rigid contact at vehicle-frame lateral displacement `y` [m] (+left) and yaw `yaw`
     /// [rad]; `None` outside the table.
     pub fn lookup(&self, y: f64, yaw: f64) -> Option<WheelsetGeometry> {
-        if y > 0.0 {
-            return self.lookup_right(y, -yaw).map(|g| g.mirrored());
+        self.lookup_rows(&self.rows, self.step, y, yaw)
+    }
+
+    /// As [`lookup`](Self::lookup), on the gauge widened by `widening` [m] (rails moved apart
+    /// symmetrically; clamped to the gauge grid, the nominal gauge without one).
+    pub fn lookup_in_gauge(&self, y: f64, yaw: f64, widening: f64) -> Option<WheelsetGeometry> {
+        let n = self.widenings.len();
+        if n == 1 || widening == 0.0 {
+            return self.lookup(y, yaw);
         }
-        self.lookup_right(-y, yaw)
+        let w = widening.clamp(self.widenings[0], self.widenings[n - 1]);
+        let g = self.widenings.partition_point(|&v| v <= w).clamp(1, n - 1) - 1;
+        let t = (w - self.widenings[g]) / (self.widenings[g + 1] - self.widenings[g]);
+        let step = self.gauge_step;
+        let a = self.lookup_rows(&self.gauge_rows[g], step, y, yaw)?;
+        let b = self.lookup_rows(&self.gauge_rows[g + 1], step, y, yaw)?;
+        Some(WheelsetGeometry::lerp(&a, &b, t))
+    }
+
+    fn lookup_rows(
+        &self,
+        rows: &[Vec<WheelsetGeometry>],
+        step: f64,
+        y: f64,
+        yaw: f64,
+    ) -> Option<WheelsetGeometry> {
+        if y > 0.0 {
+            return self.lookup_right(rows, step, y, -yaw).map(|g| g.mirrored());
+        }
+        self.lookup_right(rows, step, -y, yaw)
     }
 
     /// The stored half: wheelset displaced to the right by `u` ≥ 0.
-    fn lookup_right(&self, u: f64, yaw: f64) -> Option<WheelsetGeometry> {
+    fn lookup_right(
+        &self,
+        rows: &[Vec<WheelsetGeometry>],
+        step: f64,
+        u: f64,
+        yaw: f64,
+    ) -> Option<WheelsetGeometry> {
         let n = self.yaws.len();
         if n == 1 {
-            let mut g = self.lookup_row(0, u)?;
+            let mut g = lookup_row(&rows[0], step, u)?;
             // First-order lead x = s r tan δ sin ψ (module documentation).
             let s = yaw.sin();
             for (w, side) in g.wheels.iter_mut().zip(SIDE_SIGN) {
@@ -504,26 +627,60 @@ impl ContactGeometry {
         }
         let k = self.yaws.partition_point(|&p| p <= yaw).clamp(1, n - 1) - 1;
         let t = (yaw - self.yaws[k]) / (self.yaws[k + 1] - self.yaws[k]);
-        let a = self.lookup_row(k, u)?;
-        let b = self.lookup_row(k + 1, u)?;
+        let a = lookup_row(&rows[k], step, u)?;
+        let b = lookup_row(&rows[k + 1], step, u)?;
         Some(WheelsetGeometry::lerp(&a, &b, t))
     }
+}
 
-    fn lookup_row(&self, k: usize, u: f64) -> Option<WheelsetGeometry> {
-        let rows = &self.rows[k];
-        let t = u / self.step;
-        let last = rows.len() - 1;
-        // Also refuses NaN.
-        if !(0.0..=last as f64 + 1e-9).contains(&t) {
-            return None;
-        }
-        let i = (t as usize).min(last - 1);
-        let f = (t - i as f64).clamp(0.0, 1.0);
-        if f == 0.0 {
-            return Some(rows[i]);
-        }
-        Some(WheelsetGeometry::lerp(&rows[i], &rows[i + 1], f))
+/// One yaw's row of a table at displacement `u` ≥ 0 to the right, linear between grid points.
+fn lookup_row(rows: &[WheelsetGeometry], step: f64, u: f64) -> Option<WheelsetGeometry> {
+    let t = u / step;
+    let last = rows.len() - 1;
+    // Also refuses NaN.
+    if !(0.0..=last as f64 + 1e-9).contains(&t) {
+        return None;
     }
+    let i = (t as usize).min(last - 1);
+    let f = (t - i as f64).clamp(0.0, 1.0);
+    if f == 0.0 {
+        return Some(rows[i]);
+    }
+    Some(WheelsetGeometry::lerp(&rows[i], &rows[i + 1], f))
+}
+
+/// The vehicle-frame rows (with patch shapes) of track-frame solutions at y_t ≥ 0.
+fn vehicle_frame_rows(
+    model: &ContactModel,
+    solved: &[WheelsetContact],
+    z_centre: f64,
+    material: &Material,
+    kalker: &KalkerTable,
+) -> Vec<WheelsetGeometry> {
+    solved
+        .iter()
+        .map(|c| {
+            let patches = [
+                patch_shape(model, c, Side::Right, material, kalker),
+                patch_shape(model, c, Side::Left, material, kalker),
+            ];
+            vehicle_frame_row(c, z_centre, patches)
+        })
+        .collect()
+}
+
+/// Makes the centred, unyawed row exactly symmetric: the mean of itself and its mirror image,
+/// unrolled, the right wheel the left's mirror (a centred wheelset then stays centred to the
+/// last bit). Its height, shared by both wheels, is kept.
+fn symmetrise_centre(centre: &mut WheelsetGeometry) {
+    let mirror = centre.mirrored();
+    let mut sym = WheelsetGeometry::lerp(centre, &mirror, 0.5);
+    sym.roll = 0.0;
+    sym.wheels[RIGHT] = WheelGeometry {
+        arm: -sym.wheels[LEFT].arm,
+        ..sym.wheels[LEFT]
+    };
+    *centre = sym;
 }
 
 /// Which of Zhai's two Hertz constants applies.
@@ -745,18 +902,30 @@ impl WheelRailContact {
         pose: &WheelsetPose,
         rates: &WheelsetRates,
     ) -> Result<ContactState> {
-        let geometry =
-            self.geometry
-                .lookup(pose.y, pose.yaw)
-                .ok_or_else(|| WheelRailError::Contact {
-                    y: pose.y,
-                    message: format!(
-                    "outside the contact table (|y| ≤ {:.2} mm, yaw {:.2} mrad): flange climb or \
-                     derailment, or the table is too narrow",
+        self.contact_state_in_gauge(pose, rates, 0.0)
+    }
+
+    /// As [`contact_state`](Self::contact_state), on the gauge widened by `widening` [m] (the
+    /// geometry's gauge grid; the nominal gauge without one).
+    pub fn contact_state_in_gauge(
+        &self,
+        pose: &WheelsetPose,
+        rates: &WheelsetRates,
+        widening: f64,
+    ) -> Result<ContactState> {
+        let geometry = self
+            .geometry
+            .lookup_in_gauge(pose.y, pose.yaw, widening)
+            .ok_or_else(|| WheelRailError::Contact {
+                y: pose.y,
+                message: format!(
+                    "outside the contact table (|y| ≤ {:.2} mm, yaw {:.2} mrad, gauge widened by \
+                     {:.2} mm): flange climb or derailment, or the table is too narrow",
                     self.geometry.y_max() * 1e3,
-                    pose.yaw * 1e3
+                    pose.yaw * 1e3,
+                    widening * 1e3
                 ),
-                })?;
+            })?;
         let d_z = pose.z - geometry.height;
         let d_roll = pose.roll - geometry.roll;
         let (sin_yaw, cos_yaw) = pose.yaw.sin_cos();
@@ -1050,6 +1219,66 @@ mod tests {
             .unwrap()
     }
 
+    /// The cone model on a gauge widened by `w` [m].
+    fn cone_model_widened(w: f64) -> ContactModel {
+        let wheel = analytic::cone_wheel(0.05, -0.0695, 0.060).unwrap();
+        let rail = analytic::circular_rail(0.300, 0.030).unwrap();
+        let mut cfg = ContactConfig::manchester_benchmark();
+        cfg.gauge += w;
+        ContactModel::new(&wheel, &rail, cfg).unwrap()
+    }
+
+    /// The gauge grid against its closed form: a 1:20 cone touches the circular rail head
+    /// where the head's slope is the cone's, a fixed point of the rail; rails moved apart by
+    /// w/2 each move that point outward on the wheel by w/2, where the cone is λ·w/2 smaller.
+    /// So the centred wheelset drops by λ·w/2 and rolls on r₀ − λ·w/2 (w = ±3 mm: ∓75 µm),
+    /// within 1 µm, at the grid's nodes and halfway between them; at a node, the rows are the
+    /// widened model's own solution to 1e-12 m; beyond the grid the widening is clamped.
+    #[test]
+    fn gauge_grid_moves_the_cone_contact_by_half_the_widening() {
+        let mat = Material::default();
+        let step = 0.5e-3;
+        let widened: Vec<(f64, ContactModel)> = [-3e-3, 3e-3]
+            .iter()
+            .map(|&w| (w, cone_model_widened(w)))
+            .collect();
+        let g = cone_geometry()
+            .with_gauge_grid(&widened, step, &mat, &kalker())
+            .unwrap();
+        assert_eq!(g.gauge_widenings(), &[-3e-3, 0.0, 3e-3]);
+        let nominal = g.lookup(0.0, 0.0).unwrap();
+        let lambda = 0.05;
+        for w in [-3e-3, -1.5e-3, 1.5e-3, 3e-3] {
+            let c = g.lookup_in_gauge(0.0, 0.0, w).unwrap();
+            let expected = -lambda * 0.5 * w;
+            assert!(
+                (c.height - expected).abs() < 1e-6,
+                "w {w}: height {}",
+                c.height
+            );
+            let dr = c.wheels[LEFT].radius - nominal.wheels[LEFT].radius;
+            assert!((dr - expected).abs() < 1e-6, "w {w}: radius change {dr}");
+            assert_eq!(c.wheels[LEFT].radius, c.wheels[RIGHT].radius);
+        }
+        let direct =
+            ContactGeometry::build(&cone_model_widened(3e-3), 4e-3, step, &mat, &kalker()).unwrap();
+        for y in [-2e-3, 0.0, 1e-3, 3.5e-3] {
+            let (a, b) = (
+                g.lookup_in_gauge(y, 0.0, 3e-3).unwrap(),
+                direct.lookup(y, 0.0).unwrap(),
+            );
+            let z_shift = direct.lookup(0.0, 0.0).unwrap().height
+                - g.lookup_in_gauge(0.0, 0.0, 3e-3).unwrap().height;
+            assert!((a.height - b.height + z_shift).abs() < 1e-12, "y {y}");
+            for side in [LEFT, RIGHT] {
+                assert!((a.wheels[side].radius - b.wheels[side].radius).abs() < 1e-12);
+                assert!((a.wheels[side].arm - b.wheels[side].arm).abs() < 1e-12);
+            }
+        }
+        let clamped = g.lookup_in_gauge(1e-3, 0.0, 9e-3).unwrap();
+        assert_eq!(clamped, g.lookup_in_gauge(1e-3, 0.0, 3e-3).unwrap());
+    }
+
     /// The frame conversion: a centred wheelset is exactly symmetric (arms ±s, equal radii and
     /// angles, no roll); displaced 2 mm to the left (vehicle y > 0, track y < 0) the left wheel
     /// runs on the larger radius and the steeper angle, the wheelset rolls positive (left side
@@ -1199,6 +1428,9 @@ pub struct RailMotion {
     /// down by a further compliance × P under the wheel's own force P (an elastic track's
     /// implicit step; zero on rigid rails).
     pub compliance: [f64; 2],
+    /// How much wider than nominal the gauge is under the wheelset [m] (the gauge irregularity
+    /// and the rails' lateral deflection; negative when narrower).
+    pub gauge_widening: f64,
 }
 
 impl WheelRailContact {
@@ -1216,7 +1448,7 @@ impl WheelRailContact {
         rates: &WheelsetRates,
         rails: &RailMotion,
     ) -> Result<ContactState> {
-        let mut state = self.contact_state(pose, rates)?;
+        let mut state = self.contact_state_in_gauge(pose, rates, rails.gauge_widening)?;
         for (i, w) in state.wheels.iter_mut().enumerate() {
             let (drop, drop_rate) = (rails.displacement[i], rails.velocity[i]);
             let compliance = rails.compliance[i];

@@ -34,8 +34,8 @@
 //! named after the issue). Left out on purpose: the rails' lateral velocity in the
 //! creepages, where it is the creep damper f₂₂/V against that small mass (loop gain
 //! f₂₂ h/(V m) ≈ 4 at 10 m/s: it put 3.4 % of noise on the wheel loads of a smooth cruise).
-//! The contact tables are at the nominal gauge: the centre line follows the mean of the two
-//! heads, the gauge change (reported in rail_dy) is not resolved.
+//! The centre line follows the mean of the two heads and the gauge their spread, through the
+//! contact tables' gauge grid (`[focus.rails] gauge_widenings`).
 //!
 //! # Groups
 //!
@@ -720,6 +720,10 @@ impl FocusGroup {
             let mean = |f: fn(&RailPoint) -> f64| 0.5 * (f(&points[0]) + f(&points[1]));
             self.system.track_shift[w].offset -=
                 mean(|p| p.lateral) + ahead * mean(|p| p.lateral_rate);
+            // The heads' spread (track frame +y right: the right head outward, the left inward)
+            // widens the gauge the contact sees.
+            let spread = |f: fn(&RailPoint) -> f64| f(&points[1]) - f(&points[0]);
+            rails.gauge_widening += spread(|p| p.lateral) + ahead * spread(|p| p.lateral_rate);
         }
         self.track = Some(track);
     }
@@ -744,8 +748,8 @@ impl FocusGroup {
     /// wheelset's track position, its rate from the slope times the speed (central difference
     /// over one grid spacing). Vertical: the rail top rises by the irregularity, i.e. it
     /// "moves down" by −z in the contact's downward convention. Lateral: the wheelset sees the
-    /// centre line shifted and turned by the alignment ([`CentreLine`]); the gauge variation is
-    /// not resolved (the contact tables are at the nominal gauge).
+    /// centre line shifted and turned by the alignment ([`CentreLine`]) and the gauge widened
+    /// by the gauge irregularity (the contact tables' gauge grid).
     fn set_irregularity(&mut self, track: &TrackIrregularity, drive: &[VehicleDrive], back: f64) {
         let dx = track.sample_spacing().max(1e-3);
         for (w, &local) in self.wheelset_vehicle.iter().enumerate() {
@@ -766,6 +770,7 @@ impl FocusGroup {
             let rails = &mut self.system.rails[w];
             rails.displacement = [-value(1), -value(3)];
             rails.velocity = [-rate(1), -rate(3)];
+            rails.gauge_widening = value(0) - value(2);
             let rate = 0.5 * (rate(0) + rate(2));
             self.system.track_shift[w] = CentreLine {
                 offset: 0.5 * (value(0) + value(2)),
@@ -918,6 +923,7 @@ impl GroupTrack {
                     track.points[w][i].vertical += local * load;
                 }
                 rails.velocity = [0.0; 2];
+                rails.gauge_widening = points[1].lateral - points[0].lateral;
             }
             let guess = group.system.state().clone();
             group.system.settle(guess)?;

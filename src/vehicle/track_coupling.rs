@@ -155,6 +155,7 @@ impl WheelsetOnTrack {
                 self.rails[RIGHT].rail_velocity(x),
             ],
             compliance: [0.0; 2],
+            gauge_widening: 0.0,
         }
     }
 

@@ -516,6 +516,7 @@ impl Wheelset {
             ],
             velocity: rails.velocity,
             compliance: rails.compliance,
+            gauge_widening: rails.gauge_widening,
         };
         let (mid, end) = (at(0.5 * h), at(h));
         let (k1, f1) = self.derivative_on_rails(&x, inputs, rails)?;
