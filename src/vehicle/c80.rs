@@ -212,20 +212,26 @@ pub fn c80(
                     ),
                 ),
             );
-            push(
-                frame,
-                seat,
-                bol,
-                seat,
-                ElementKind::Friction(Friction {
-                    sliding: [false, true, true],
-                    normal_axis: Z,
-                    normal_preload: wedge_normal_per_metre * wedge.spring_preload_excess,
-                    normal_gain: wedge_normal_per_metre,
-                    mu: wedge.friction_column,
-                    smoothing_speed: wedge.smoothing_speed,
-                }),
-            );
+            // One friction point per wedge, at its column face before and behind the bolster
+            // end, each with half the side's normal load: their lateral and vertical friction
+            // then also resists the side frame's yaw and pitch against the bolster.
+            for dx in [wedge.semi_spacing, -wedge.semi_spacing] {
+                let face = [x + dx, seat[1], seat[2]];
+                push(
+                    frame,
+                    face,
+                    bol,
+                    face,
+                    ElementKind::Friction(Friction {
+                        sliding: [false, true, true],
+                        normal_axis: Z,
+                        normal_preload: 0.5 * wedge_normal_per_metre * wedge.spring_preload_excess,
+                        normal_gain: 0.5 * wedge_normal_per_metre,
+                        mu: wedge.friction_column,
+                        smoothing_speed: wedge.smoothing_speed,
+                    }),
+                );
+            }
         }
         // Cross bracing: diagonals from the left frame's front to the right frame's rear and
         // from the left frame's rear to the right frame's front.

@@ -97,6 +97,9 @@ pub struct FrictionWedge {
     pub friction_slope: f64,
     pub spring_preload_excess: f64,
     pub smoothing_speed: f64,
+    /// Longitudinal distance from the spring nest's centre to each of a side's two wedges (the
+    /// column faces before and behind the bolster end) [m].
+    pub semi_spacing: f64,
 }
 
 #[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
