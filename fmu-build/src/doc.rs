@@ -561,11 +561,14 @@ Euler–Bernoulli beams in vertical and lateral bending and in torsion on discre
 sleepers (vertical and roll) and the sleeper's lateral motion, ballast blocks with shear coupling and the
 subgrade (Zhai's ballasted track). Newmark steps (γ = 0.6) at the vehicles' step; the wheels' step-mean forces
 load the rails; the rails' vertical displacement enters the Hertz contact in series with the rail's give
-within the step; the track centre line follows the rail heads. Not modelled: the rails' lateral velocity in
-the creepages and the gauge change in the contact geometry (the tables are at the nominal gauge).
+within the step; the track centre line follows the rail heads and the gauge their spread (contact tables
+solved on a grid of widened and narrowed gauges). Not modelled: the rails' lateral velocity in the creepages.
 Outputs: <code>rail_dz</code> (down) and <code>rail_dy</code> (outward) under every wheel.</p>
 <p><b>Track irregularities</b> (<code>irregularity.enabled</code>, off by default): FRA class 5/6 PSDs,
-reproducible from a seed; a 100 m run-in.</p>
+reproducible from a seed; a 100 m run-in. Vertical profile and cross-level lift each rail, the alignment
+shifts and turns the centre line (a wheelset rolling along it slips on neither rail), the gauge enters
+through the contact tables' gauge grid. Off by default because on FRA class 6 at 80 km/h the focused
+wagons' lateral motion grows into flange contact (the known limitation of this release).</p>
 "#;
 
 pub fn index_html(
