@@ -11,11 +11,13 @@
 //! `cargo run --release --example wagon_stability -- [--alignment | --modes] [SPEED ...]
 //! [section.key=value ...]` (m/s, default 10 to 35; each override replaces one number of the
 //! wagon's table, e.g. `adapter_pad.kx=7.2e6`)
+#[path = "../tests/common/mod.rs"]
+mod common;
+
 use heavy_haul_train::config::default_resource_dir;
-use heavy_haul_train::vehicle::assembly::{contact_geometry, ContactSetting, RailSetting};
-use heavy_haul_train::vehicle::c80::{c80, WHEELSETS};
-use heavy_haul_train::vehicle::multibody::{CentreLine, FrameInputs, Multibody, MultibodyState, Y};
-use heavy_haul_train::vehicle::{CouplerParams3d, WagonK6};
+use heavy_haul_train::vehicle::c80::WHEELSETS;
+use heavy_haul_train::vehicle::multibody::{CentreLine, FrameInputs, Multibody, Y};
+use heavy_haul_train::vehicle::WagonK6;
 
 /// The wagon's table with `section.key=value` overrides applied (a study of one parameter).
 fn wagon_table(overrides: &[String]) -> WagonK6 {
@@ -35,28 +37,7 @@ fn wagon_table(overrides: &[String]) -> WagonK6 {
 }
 
 fn wagon(overrides: &[String]) -> Multibody {
-    let dir = default_resource_dir();
-    let w = wagon_table(overrides);
-    let c = CouplerParams3d::load(&dir.join("vehicles_3d/couplers_3d.toml")).unwrap();
-    let rails = RailSetting {
-        profile: "CHN75".into(),
-        cant: "1:40".into(),
-        gauge: 1.435,
-        gauge_height: 0.016,
-        table_half_width: 14e-3,
-        table_step: 0.05e-3,
-        gauge_widenings: Vec::new(),
-        gauge_table_step: 1e-4,
-    };
-    let g = contact_geometry(&dir, &w.wheel.profile, w.wheel.back_to_back, 0.42, &rails).unwrap();
-    let a = c80(&w, &c, g, &ContactSetting { friction: 0.3 });
-    let mut mb = Multibody::new(a.bodies, a.elements, a.wheelsets, vec![]);
-    let guess = MultibodyState {
-        q: a.guess.clone(),
-        v: vec![[0.0; 6]; a.guess.len()],
-    };
-    mb.settle(guess).unwrap();
-    mb
+    common::settled_c80(&wagon_table(overrides))
 }
 
 fn main() {

@@ -1,48 +1,19 @@
 //! The C80 wagon on K6 bogies as a multibody model on rigid track (MODEL.md §6): static loads,
 //! symmetry, and the quiet straight run.
 
+mod common;
+
+use common::settled_c80;
 use heavy_haul_train::config::default_resource_dir;
 use heavy_haul_train::train::GRAVITY;
-use heavy_haul_train::vehicle::assembly::{contact_geometry, ContactSetting, RailSetting};
-use heavy_haul_train::vehicle::c80::{c80, CAR_BODY, SIDE_FRAMES, WHEELSETS};
-use heavy_haul_train::vehicle::multibody::{
-    FrameInputs, Multibody, MultibodyState, ROLL, Y, YAW, Z,
-};
-use heavy_haul_train::vehicle::{CouplerParams3d, WagonK6};
-
-fn rails() -> RailSetting {
-    RailSetting {
-        profile: "CHN75".into(),
-        cant: "1:40".into(),
-        gauge: 1.435,
-        gauge_height: 0.016,
-        table_half_width: 14e-3,
-        table_step: 0.05e-3,
-        gauge_widenings: Vec::new(),
-        gauge_table_step: 1e-4,
-    }
-}
+use heavy_haul_train::vehicle::c80::{CAR_BODY, SIDE_FRAMES, WHEELSETS};
+use heavy_haul_train::vehicle::multibody::{FrameInputs, Multibody, ROLL, Y, YAW, Z};
+use heavy_haul_train::vehicle::WagonK6;
 
 fn wagon() -> (Multibody, WagonK6) {
     let dir = default_resource_dir();
     let w = WagonK6::load(&dir.join("vehicles_3d/C80_K6_loaded.toml")).unwrap();
-    let c = CouplerParams3d::load(&dir.join("vehicles_3d/couplers_3d.toml")).unwrap();
-    let g = contact_geometry(
-        &dir,
-        &w.wheel.profile,
-        w.wheel.back_to_back,
-        w.geometry.wheel_radius,
-        &rails(),
-    )
-    .unwrap();
-    let a = c80(&w, &c, g, &ContactSetting { friction: 0.3 });
-    let mut mb = Multibody::new(a.bodies, a.elements, a.wheelsets, vec![]);
-    let guess = MultibodyState {
-        q: a.guess.clone(),
-        v: vec![[0.0; 6]; a.guess.len()],
-    };
-    mb.settle(guess).unwrap();
-    (mb, w)
+    (settled_c80(&w), w)
 }
 
 /// At rest on level track the eight wheel loads sum to the wagon's weight (100 t·g) and are

@@ -1,9 +1,12 @@
 //! The HXD1 locomotive as a multibody model on rigid track (MODEL.md §6, VEHICLES.md §B): static
 //! loads, and the body bounce against the table's check frequency.
 
+mod common;
+
+use common::nominal_gauge_rails;
 use heavy_haul_train::config::default_resource_dir;
 use heavy_haul_train::train::GRAVITY;
-use heavy_haul_train::vehicle::assembly::{contact_geometry, ContactSetting, RailSetting};
+use heavy_haul_train::vehicle::assembly::{contact_geometry, ContactSetting};
 use heavy_haul_train::vehicle::hxd1::{car_body, hxd1};
 use heavy_haul_train::vehicle::multibody::{Multibody, MultibodyState, Z};
 use heavy_haul_train::vehicle::{CouplerParams3d, LocomotiveSection};
@@ -12,16 +15,7 @@ fn locomotive() -> (Multibody, LocomotiveSection) {
     let dir = default_resource_dir();
     let l = LocomotiveSection::load(&dir.join("vehicles_3d/HXD1_section.toml")).unwrap();
     let c = CouplerParams3d::load(&dir.join("vehicles_3d/couplers_3d.toml")).unwrap();
-    let rails = RailSetting {
-        profile: "CHN75".into(),
-        cant: "1:40".into(),
-        gauge: 1.435,
-        gauge_height: 0.016,
-        table_half_width: 14e-3,
-        table_step: 0.05e-3,
-        gauge_widenings: Vec::new(),
-        gauge_table_step: 1e-4,
-    };
+    let rails = nominal_gauge_rails();
     let g = contact_geometry(
         &dir,
         &l.wheel.profile,

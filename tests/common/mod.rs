@@ -338,3 +338,56 @@ pub fn layered_cut_on(p: &heavy_haul_train::track::TrackParams) -> f64 {
     }
     (0.5 * (lo + hi)).sqrt() / (2.0 * PI)
 }
+
+/// The rails under the focused vehicles of the default formation (its `[focus.rails]`), on the
+/// nominal gauge only (the stand-alone vehicle tests and studies run on a perfect track).
+pub fn nominal_gauge_rails() -> heavy_haul_train::vehicle::assembly::RailSetting {
+    use heavy_haul_train::config::{default_resource_dir, FormationFile, DEFAULT_FORMATION_FILE};
+    let path = default_resource_dir()
+        .join("formations")
+        .join(DEFAULT_FORMATION_FILE);
+    let text = std::fs::read_to_string(&path).expect("the default formation file");
+    let formation: FormationFile = toml::from_str(&text).expect("the default formation parses");
+    heavy_haul_train::vehicle::assembly::RailSetting {
+        gauge_widenings: Vec::new(),
+        ..formation
+            .focus
+            .expect("the default formation focuses vehicles")
+            .rails
+    }
+}
+
+/// The C80 of table `wagon` alone on the nominal-gauge rails, friction 0.3, settled in its
+/// static equilibrium on level track.
+pub fn settled_c80(
+    wagon: &heavy_haul_train::vehicle::WagonK6,
+) -> heavy_haul_train::vehicle::multibody::Multibody {
+    use heavy_haul_train::config::default_resource_dir;
+    use heavy_haul_train::vehicle::assembly::{contact_geometry, ContactSetting};
+    use heavy_haul_train::vehicle::multibody::{Multibody, MultibodyState};
+    let dir = default_resource_dir();
+    let couplers =
+        heavy_haul_train::vehicle::CouplerParams3d::load(&dir.join("vehicles_3d/couplers_3d.toml"))
+            .expect("the coupler table");
+    let geometry = contact_geometry(
+        &dir,
+        &wagon.wheel.profile,
+        wagon.wheel.back_to_back,
+        wagon.geometry.wheel_radius,
+        &nominal_gauge_rails(),
+    )
+    .expect("the wagon's contact tables");
+    let a = heavy_haul_train::vehicle::c80::c80(
+        wagon,
+        &couplers,
+        geometry,
+        &ContactSetting { friction: 0.3 },
+    );
+    let mut mb = Multibody::new(a.bodies, a.elements, a.wheelsets, vec![]);
+    let guess = MultibodyState {
+        q: a.guess.clone(),
+        v: vec![[0.0; 6]; a.guess.len()],
+    };
+    mb.settle(guess).expect("the wagon settles");
+    mb
+}
