@@ -197,3 +197,40 @@ impl Assembly {
 
 /// +1 for the left side (index 0), −1 for the right.
 pub const SIDES: [f64; 2] = [1.0, -1.0];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::default_resource_dir;
+
+    fn rails(widenings: Vec<f64>) -> RailSetting {
+        RailSetting {
+            profile: "CHN75".into(),
+            cant: "1:40".into(),
+            gauge: 1.435,
+            gauge_height: 0.016,
+            table_half_width: 4e-3,
+            table_step: 0.5e-3,
+            gauge_widenings: widenings,
+            gauge_table_step: 1e-3,
+        }
+    }
+
+    /// A gauge grid entry that is zero, not finite or beyond ±20 mm is refused with a message
+    /// naming the field and the value; a valid grid builds.
+    #[test]
+    fn gauge_widenings_are_checked() {
+        let dir = default_resource_dir();
+        for bad in [0.0, 0.025, -0.03, f64::NAN] {
+            let e = contact_geometry(&dir, "LM", 1.353, 0.42, &rails(vec![0.003, bad]))
+                .expect_err("refused");
+            assert!(
+                e.message.contains("gauge_widenings") && e.message.contains(&format!("{bad}")),
+                "{}",
+                e.message
+            );
+        }
+        let g = contact_geometry(&dir, "LM", 1.353, 0.42, &rails(vec![0.003, -0.003])).unwrap();
+        assert_eq!(g.gauge_widenings(), &[-0.003, 0.0, 0.003]);
+    }
+}
