@@ -260,6 +260,26 @@ def final_maxima(inst, n_couplers: int) -> tuple[np.ndarray, np.ndarray, dict]:
     return max_tension, max_compression, train_maxima
 
 
+def recorded_fields(rec, maxima: tuple, v0: float, started: float) -> dict:
+    """The fields of a ScenarioResult that every run records: the series of `rec`, the FMU's
+    final maxima (`final_maxima`'s triple), the initial speed and the wall time since
+    `started` (a `time.perf_counter()` reading)."""
+    max_tension, max_compression, train_maxima = maxima
+    return dict(
+        time=rec.time,
+        speed=rec.train[:, 0],
+        distance=rec.train[:, 1],
+        forces=rec.forces,
+        max_tension=max_tension,
+        max_compression=max_compression,
+        train_maxima=train_maxima,
+        stop_time=rec.stop_time,
+        v0=v0,
+        wall_time=time.perf_counter() - started,
+        doStep_time=rec.doStep_time,
+    )
+
+
 def run_scenario(fmu: TrainFMU, scenario: Scenario, settings: Settings) -> ScenarioResult:
     """Run one scenario to standstill (or the stop time) and collect the recordings."""
     wave_speed = settings.wave_speed_of(scenario)
@@ -275,23 +295,13 @@ def run_scenario(fmu: TrainFMU, scenario: Scenario, settings: Settings) -> Scena
         )
         v0 = float(inst.get_one("v0"))
         rec = _record_until_stopped(inst, curves, settings)
-        max_tension, max_compression, train_maxima = final_maxima(inst, fmu.n_couplers)
+        maxima = final_maxima(inst, fmu.n_couplers)
 
     result = ScenarioResult(
         scenario=scenario,
         wave_speed=wave_speed,
         step=settings.step,
-        time=rec.time,
-        speed=rec.train[:, 0],
-        distance=rec.train[:, 1],
-        forces=rec.forces,
-        max_tension=max_tension,
-        max_compression=max_compression,
-        train_maxima=train_maxima,
-        stop_time=rec.stop_time,
-        v0=v0,
-        wall_time=time.perf_counter() - started,
-        doStep_time=rec.doStep_time,
+        **recorded_fields(rec, maxima, v0, started),
     )
     result.checks = consistency_checks(result)
     return result

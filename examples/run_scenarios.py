@@ -60,6 +60,7 @@ from emergency_braking import (  # noqa: E402
     plot_envelope_overlay,
     plot_speed_distance,
     record_until_stopped,
+    recorded_fields,
     selected_couplers,
     write_envelope_csv,
 )
@@ -237,6 +238,20 @@ def scenario_value(scenario: Scenario, field_name: str, default):
     return scenario.data.get(table, {}).get(key, default)
 
 
+def synthetic_curves(formation: Formation, brake) -> SyntheticBrakeCurves:
+    """The synthetic brake curves of a scenario's `[brake]` table on `formation`."""
+    return SyntheticBrakeCurves(
+        formation,
+        wave_speed=brake.wave_speed,
+        radio_delay=brake.radio_delay,
+        jump_fraction=brake.jump_fraction,
+        jump_time=brake.jump_time,
+        rise_time=brake.rise_time,
+        p_max_wagon=brake.p_max_wagon,
+        p_max_loco=brake.p_max_loco,
+    )
+
+
 def brake_setup(fmu: TrainFMU, scenario: Scenario):
     """Brake parameters, the pressure input names and a function t -> pressures."""
     brake = scenario.brake
@@ -264,16 +279,7 @@ def brake_setup(fmu: TrainFMU, scenario: Scenario):
         )
         names = [f"brake.station[{k + 1}].bc_pressure" for k in range(n_stations)]
         return parameters, names, brake.at
-    curves = SyntheticBrakeCurves(
-        fmu.formation,
-        wave_speed=brake.wave_speed,
-        radio_delay=brake.radio_delay,
-        jump_fraction=brake.jump_fraction,
-        jump_time=brake.jump_time,
-        rise_time=brake.rise_time,
-        p_max_wagon=brake.p_max_wagon,
-        p_max_loco=brake.p_max_loco,
-    )
+    curves = synthetic_curves(fmu.formation, brake)
     return {"brake.source": 1}, vehicle_names(fmu.n_vehicles, "bc_pressure"), curves.at
 
 
@@ -343,7 +349,7 @@ def run_scenario(fmu: TrainFMU, scenario: Scenario, progress=None) -> RunResult:
             progress=progress,
             keep_going=True,
         )
-        max_tension, max_compression, train_maxima = final_maxima(inst, fmu.n_couplers)
+        maxima = final_maxima(inst, fmu.n_couplers)
         positions_end = inst.real_block(x_names).read().copy()
         focus_maxima = {}
         if scenario.focus:
@@ -362,17 +368,7 @@ def run_scenario(fmu: TrainFMU, scenario: Scenario, progress=None) -> RunResult:
         ),
         wave_speed=getattr(scenario.brake, "wave_speed", math.nan),
         step=scenario.step,
-        time=rec.time,
-        speed=rec.train[:, 0],
-        distance=rec.train[:, 1],
-        forces=rec.forces,
-        max_tension=max_tension,
-        max_compression=max_compression,
-        train_maxima=train_maxima,
-        stop_time=rec.stop_time,
-        v0=v0,
-        wall_time=time.perf_counter() - started,
-        doStep_time=rec.doStep_time,
+        **recorded_fields(rec, maxima, v0, started),
         spec=scenario,
         fmu_path=fmu.path,
         guid=fmu.guid,
@@ -680,16 +676,7 @@ def plot_brake_inputs(path: Path, result: RunResult, formation: Formation) -> No
             ax.plot(times, values[:, k] / 1e3, label=f"station {k + 1} (vehicle {v})")
         ax.plot(brake.time, brake.pressures[:, 0] / 1e3, "k.", ms=3, label="CSV rows (station 1)")
     else:
-        curves = SyntheticBrakeCurves(
-            formation,
-            wave_speed=brake.wave_speed,
-            radio_delay=brake.radio_delay,
-            jump_fraction=brake.jump_fraction,
-            jump_time=brake.jump_time,
-            rise_time=brake.rise_time,
-            p_max_wagon=brake.p_max_wagon,
-            p_max_loco=brake.p_max_loco,
-        )
+        curves = synthetic_curves(formation, brake)
         n = formation.n_vehicles
         vehicles = sorted({1, n // 4, n // 2, *[i + 1 for i in formation.locomotive_indices], n})
         times = curves.time_grid(0.02, curves.end_time + 2.0)
