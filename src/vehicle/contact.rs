@@ -81,8 +81,8 @@ use std::f64::consts::PI;
 use std::sync::Arc;
 
 use crate::wheel_rail::creep::{
-    kalker_linear, regularized_rolling_speed, shen_hedrick_elkins, CreepForce, Creepage,
-    KalkerCoefficients, KalkerTable,
+    kalker_linear, regularized_rolling_speed, shen_hedrick_elkins, shen_hedrick_elkins_with_rate,
+    CreepForce, Creepage, KalkerCoefficients, KalkerTable,
 };
 use crate::wheel_rail::hertz::{EllipseShape, HertzSpring};
 use crate::wheel_rail::{
@@ -1044,6 +1044,58 @@ impl WheelRailContact {
         torque
     }
 
+    /// The spin equilibrium by Newton's method from the unsaturated balance, kept within
+    /// `range`: two or three evaluations where the bracketing search needs a dozen. `None` when
+    /// it leaves the range or does not converge (a torque at or beyond adhesion), for the
+    /// bracketing search to settle.
+    fn newton_spin(
+        &self,
+        state: &ContactState,
+        parts: &[[CreepForce; 2]; 2],
+        torque: f64,
+        scale: f64,
+        range: [f64; 2],
+    ) -> Option<f64> {
+        // Unsaturated, the creep torque −Σ r (F₀ + ω F₁)ₓ is affine in ω.
+        let (mut at_rest, mut per_spin) = (0.0, 0.0);
+        for (w, [f0, f1]) in state.wheels.iter().zip(parts) {
+            at_rest += w.geometry.radius * f0.longitudinal;
+            per_spin += w.geometry.radius * f1.longitudinal;
+        }
+        if per_spin == 0.0 {
+            return None;
+        }
+        let mut spin = ((torque - at_rest) / per_spin).clamp(range[0], range[1]);
+        for _ in 0..8 {
+            let (mut g, mut slope) = (torque, 0.0);
+            for (w, [f0, f1]) in state.wheels.iter().zip(parts) {
+                let linear = CreepForce {
+                    longitudinal: f0.longitudinal + spin * f1.longitudinal,
+                    lateral: f0.lateral + spin * f1.lateral,
+                };
+                let limit = self.params.friction * w.normal_force;
+                let (force, rate) = shen_hedrick_elkins_with_rate(linear, *f1, limit);
+                g -= w.geometry.radius * force.longitudinal;
+                slope -= w.geometry.radius * rate.longitudinal;
+            }
+            if g.abs() <= 1e-13 * scale {
+                return Some(spin);
+            }
+            if slope >= 0.0 {
+                return None;
+            }
+            let next = spin - g / slope;
+            if !(next >= range[0] && next <= range[1]) {
+                return None;
+            }
+            if (next - spin).abs() <= 1e-13 * (1.0 + spin.abs()) {
+                return Some(next);
+            }
+            spin = next;
+        }
+        None
+    }
+
     /// The spin ω [rad/s] at which the creep torque about the axle balances `torque` [N m]
     /// (applied to the wheelset about +y, e.g. a brake torque < 0 while rolling forward): the
     /// wheelset's spin equilibrium, for models without a spin degree of freedom. The spin mode's
@@ -1074,6 +1126,15 @@ impl WheelRailContact {
                 .iter()
                 .map(|w| w.geometry.radius * self.params.friction * w.normal_force)
                 .sum::<f64>();
+        // g decreases with ω (faster spin, more forward creep force, more negative torque).
+        // The spin stays between a locked wheel (ω = 0: a brake torque beyond adhesion makes the
+        // wheel slide, it does not turn backwards) and twice the free-rolling spin (a traction
+        // torque beyond adhesion: the wheel spins up), so a wheel that unloads under a large
+        // torque slides at μN instead of reaching an unbounded spin.
+        let (floor, ceiling) = (lo.min(0.0), hi.max(0.0) + hi.abs().max(lo.abs()) + 1e-9);
+        if let Some(spin) = self.newton_spin(state, &parts, torque, scale, [floor, ceiling]) {
+            return spin;
+        }
         let (mut g_lo, mut g_hi) = (g(lo), g(hi));
         if g_lo == 0.0 {
             return lo;
@@ -1081,12 +1142,6 @@ impl WheelRailContact {
         if g_hi == 0.0 {
             return hi;
         }
-        // g decreases with ω (faster spin, more forward creep force, more negative torque).
-        // The spin stays between a locked wheel (ω = 0: a brake torque beyond adhesion makes the
-        // wheel slide, it does not turn backwards) and twice the free-rolling spin (a traction
-        // torque beyond adhesion: the wheel spins up), so a wheel that unloads under a large
-        // torque slides at μN instead of reaching an unbounded spin.
-        let (floor, ceiling) = (lo.min(0.0), hi.max(0.0) + hi.abs().max(lo.abs()) + 1e-9);
         let mut widen = (hi - lo).max(1e-6 * (1.0 + hi.abs()));
         let mut tries = 0;
         while g_lo.signum() == g_hi.signum() && tries < 60 {
@@ -1392,7 +1447,9 @@ mod tests {
             .iter()
             .map(|w| 0.3 * w.normal_force * w.geometry.radius)
             .sum();
-        for torque in [0.0, -2e3, 5e3] {
+        // Near adhesion the saturation bends the balance: Newton's iteration or the
+        // bracketing search behind it must still meet it.
+        for torque in [0.0, -2e3, 5e3, -0.9 * capacity, 0.97 * capacity] {
             let spin = c.spin_equilibrium(&st, torque);
             let f = c.forces(&st, spin);
             assert!(

@@ -183,6 +183,42 @@ pub fn shen_hedrick_elkins(linear: CreepForce, friction_limit: f64) -> CreepForc
     }
 }
 
+/// [`shen_hedrick_elkins`] and its derivative along a direction of the linear force: with the
+/// linear force L(ω) = L₀ + ω·`rate`, the saturated force at L₀ and its rate dF/dω. The spin
+/// equilibrium's Newton iteration needs both (crate::vehicle::contact).
+pub fn shen_hedrick_elkins_with_rate(
+    linear: CreepForce,
+    rate: CreepForce,
+    friction_limit: f64,
+) -> (CreepForce, CreepForce) {
+    let beta = (linear.longitudinal * linear.longitudinal + linear.lateral * linear.lateral).sqrt();
+    if beta == 0.0 || friction_limit <= 0.0 {
+        return (CreepForce::default(), CreepForce::default());
+    }
+    let x = beta / friction_limit;
+    // φ(β) = μN·(x − x²/3 + x³/27), φ'(β) = (1 − x/3)², both capped at x = 3.
+    let (saturated, slope) = if x <= 3.0 {
+        let t = 1.0 - x / 3.0;
+        (friction_limit * (x - x * x / 3.0 + x * x * x / 27.0), t * t)
+    } else {
+        (friction_limit, 0.0)
+    };
+    let scale = saturated / beta;
+    let beta_rate =
+        (linear.longitudinal * rate.longitudinal + linear.lateral * rate.lateral) / beta;
+    let scale_rate = (slope - scale) / beta * beta_rate;
+    (
+        CreepForce {
+            longitudinal: linear.longitudinal * scale,
+            lateral: linear.lateral * scale,
+        },
+        CreepForce {
+            longitudinal: rate.longitudinal * scale + linear.longitudinal * scale_rate,
+            lateral: rate.lateral * scale + linear.lateral * scale_rate,
+        },
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -194,6 +230,48 @@ mod tests {
                 .join("kalker_linear_coefficients.toml"),
         )
         .unwrap()
+    }
+
+    /// The rate of the saturated force matches its central difference along the direction, in
+    /// the cubic range and beyond it.
+    #[test]
+    fn saturation_rate_matches_its_difference_quotient() {
+        let rate = CreepForce {
+            longitudinal: 3.0e3,
+            lateral: -1.0e3,
+        };
+        for (l0, l1) in [(1.0e3, 2.0e3), (2.0e4, -1.5e4), (9.0e4, 4.0e4)] {
+            let linear = CreepForce {
+                longitudinal: l0,
+                lateral: l1,
+            };
+            let limit = 3.0e4;
+            let (f, df) = shen_hedrick_elkins_with_rate(linear, rate, limit);
+            assert_eq!(f, shen_hedrick_elkins(linear, limit));
+            let at = |e: f64| {
+                shen_hedrick_elkins(
+                    CreepForce {
+                        longitudinal: l0 + e * rate.longitudinal,
+                        lateral: l1 + e * rate.lateral,
+                    },
+                    limit,
+                )
+            };
+            let e = 1e-4;
+            let (p, m) = (at(e), at(-e));
+            let fd = [
+                (p.longitudinal - m.longitudinal) / (2.0 * e),
+                (p.lateral - m.lateral) / (2.0 * e),
+            ];
+            assert!(
+                (df.longitudinal - fd[0]).abs() < 1e-6 * rate.longitudinal.abs(),
+                "{df:?} {fd:?}"
+            );
+            assert!(
+                (df.lateral - fd[1]).abs() < 1e-6 * rate.longitudinal.abs(),
+                "{df:?} {fd:?}"
+            );
+        }
     }
 
     /// Two published points: the circle at ν = 0.25 (4.12, 3.67, 1.47) and the slender-ellipse
