@@ -138,3 +138,42 @@ fn a_table_with_an_unknown_field_is_refused_with_the_file_named() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The suspension heights must stack as the bogie does: a spring seat at or above the pads (an
+/// inverted side frame), a nest top below its seat, or a height that is not a positive number
+/// is refused with the field and the value named.
+#[test]
+fn a_c80_table_with_heights_out_of_order_is_refused() {
+    let dir = std::env::temp_dir().join(format!("hht-v3d-heights-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let src = default_resource_dir()
+        .join("vehicles_3d")
+        .join("C80_K6_loaded.toml");
+    let text = std::fs::read_to_string(src).unwrap();
+    let cases = [
+        (
+            "spring_seat_height = 0.33 ",
+            "spring_seat_height = 0.6 ",
+            "0.6",
+        ),
+        ("nest_top_height = 0.58 ", "nest_top_height = 0.3 ", "0.3"),
+        (
+            "adapter_pad_height = 0.585 ",
+            "adapter_pad_height = nan ",
+            "NaN",
+        ),
+    ];
+    for (from, to, value) in cases {
+        assert!(text.contains(from), "{from}");
+        let path = dir.join("heights.toml");
+        std::fs::write(&path, text.replace(from, to)).unwrap();
+        let e = WagonK6::load(&path).unwrap_err();
+        let field = from.split(' ').next().unwrap();
+        assert!(
+            e.message.contains(field) && e.message.contains(value),
+            "{}",
+            e.message
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -568,7 +568,10 @@ Outputs: <code>rail_dz</code> (down) and <code>rail_dy</code> (outward) under ev
 reproducible from a seed; a 100 m run-in. Vertical profile and cross-level lift each rail, the alignment
 shifts and turns the centre line (a wheelset rolling along it slips on neither rail), the gauge enters
 through the contact tables' gauge grid. Off by default because on FRA class 6 at 80 km/h the focused
-wagons' lateral motion grows into flange contact (the known limitation of this release).</p>
+vehicles still reach flange contact over the alignment, and the middle locomotive unloads a wheel
+after about 5 s (the known limitation of this release). The wagon itself is stable there: linearized
+at 80 km/h its lateral modes have damping ratios of 0.04 and more, its linear critical speed is about
+100 km/h.</p>
 "#;
 
 pub fn index_html(

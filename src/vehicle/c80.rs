@@ -20,15 +20,21 @@
 //!   sliding in the horizontal plane; with the centre plate they give the bogie its yaw
 //!   resistance.
 //! * **Spring nests** (bolster end on side frame, per side): vertical load and damping springs
-//!   with the damping springs preloaded by their extra height, shear stiffness in x and y, the
-//!   lateral gib (clearance, then a stop), and roll stiffness from the nest's spread.
+//!   with the damping springs preloaded by their extra height, acting between the side frame's
+//!   spring seat and the bolster end's underside; at the nest's mid-height its shear stiffness in
+//!   x and y, the lateral gib (clearance, then a stop), and roll stiffness from the nest's spread.
+//!   The seat lies below the adapter pads: the side frame hangs from its pads, and its lateral
+//!   rocking raises its load as a pendulum does. (With the load applied above the pads, as an
+//!   earlier release had it, the side frame was an inverted pendulum: the bogie's lateral mode
+//!   had a damping ratio of 0.002 at 22.5 m/s, 0.06 now.)
 //! * **Friction wedges** (per side): smoothed Coulomb friction against the relative vertical and
-//!   lateral sliding of bolster and side frame on the column face, with a normal load that
-//!   follows the damping springs' force F_s: N = n_w·F_s·cot α (α the slope face's angle to the
-//!   vertical; the slope face's friction is neglected in the normal load): the "variable
-//!   friction" of the K-series wedges, growing with the load.
-//! * **Adapter pads** (side frame on axlebox, per axlebox): the rubber pad's stiffness in
-//!   x, y, z and vertical damping, with the adapter–pedestal clearances and their stops.
+//!   lateral sliding of bolster and side frame on the column face (at the nest's top), with a
+//!   normal load that follows the damping springs' force F_s: N = n_w·F_s·cot α (α the slope
+//!   face's angle to the vertical; the slope face's friction is neglected in the normal load):
+//!   the "variable friction" of the K-series wedges, growing with the load.
+//! * **Adapter pads** (side frame on axlebox, per axlebox, at the adapter's top): the rubber
+//!   pad's stiffness in x, y, z and vertical damping, with the adapter–pedestal clearances and
+//!   their stops.
 //! * **Cross bracing** (per bogie): two elastic diagonal bars between the side frames, against
 //!   the bogie's warp (lozenging).
 //! * **Wheelsets** on the wheel–rail contact element; the brake torque's reaction is taken by
@@ -189,19 +195,37 @@ pub fn c80(
         }
         for (side, s) in SIDES.iter().enumerate() {
             let frame = SIDE_FRAMES[k][side];
-            let seat = [x, s * g.spring_nest_semi_spacing, g.side_frame_cog_height];
+            let y = s * g.spring_nest_semi_spacing;
+            let (seat, top) = ([x, y, g.spring_seat_height], [x, y, g.nest_top_height]);
+            let mid = [x, y, 0.5 * (g.spring_seat_height + g.nest_top_height)];
             let excess_force =
                 nest.wedges_per_side as f64 * nest.wedge_spring_kz * wedge.spring_preload_excess;
+            // The nest's vertical force acts where it does, on the seat and on the bolster end:
+            // along the vertical through both, so the two ends' different heights make no
+            // couple, and the side frame's rocking moves its load with the seat.
             push(
                 frame,
                 seat,
                 bol,
-                seat,
+                top,
+                ElementKind::Spring(SpringDamper {
+                    k: [0.0, 0.0, nest.kz],
+                    c: [0.0, 0.0, nest.cz],
+                    preload: [0.0, 0.0, excess_force],
+                    ..Default::default()
+                }),
+            );
+            // Its shear, roll stiffness and the gib act at one point, the nest's mid-height (a
+            // shear force between points at different heights would be a couple without a
+            // reaction).
+            push(
+                frame,
+                mid,
+                bol,
+                mid,
                 ElementKind::Spring(
                     SpringDamper {
-                        k: [nest.kx, nest.ky, nest.kz],
-                        c: [0.0, 0.0, nest.cz],
-                        preload: [0.0, 0.0, excess_force],
+                        k: [nest.kx, nest.ky, 0.0],
                         k_rot: [nest.kz * nest.roll_spread * nest.roll_spread, 0.0, 0.0],
                         ..Default::default()
                     }
@@ -216,7 +240,8 @@ pub fn c80(
             // end, each with half the side's normal load: their lateral and vertical friction
             // then also resists the side frame's yaw and pitch against the bolster.
             for dx in [wedge.semi_spacing, -wedge.semi_spacing] {
-                let face = [x + dx, seat[1], seat[2]];
+                // The wedges ride on the damping springs, against the column at the nest's top.
+                let face = [x + dx, y, g.nest_top_height];
                 push(
                     frame,
                     face,
@@ -256,7 +281,7 @@ pub fn c80(
             let ws = WHEELSETS[2 * k + j];
             let xw = wheelset_x[2 * k + j];
             for (side, s) in SIDES.iter().enumerate() {
-                let journal = [xw, s * g.journal_semi_spacing, g.wheel_radius];
+                let journal = [xw, s * g.journal_semi_spacing, g.adapter_pad_height];
                 push(
                     SIDE_FRAMES[k][side],
                     journal,

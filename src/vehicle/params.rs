@@ -54,6 +54,14 @@ pub struct WagonGeometry {
     pub bolster_cog_height: f64,
     pub centre_plate_height: f64,
     pub side_frame_cog_height: f64,
+    /// Height of the side frame's spring seat, where the nests stand [m]: below the pads, so
+    /// that the side frame hangs from its adapters and its lateral rocking carries the load up
+    /// like a pendulum (a seat above the pads would make it an inverted one).
+    pub spring_seat_height: f64,
+    /// Height of the bolster end's underside on the nests [m].
+    pub nest_top_height: f64,
+    /// Height of the adapter pads, between the adapter's top and the pedestal roof [m].
+    pub adapter_pad_height: f64,
     pub bogie_semi_spacing: f64,
     pub wheelbase_semi: f64,
     pub wheel_radius: f64,
@@ -181,7 +189,41 @@ pub struct WagonK6 {
 
 impl WagonK6 {
     pub fn load(path: &Path) -> Result<WagonK6, ConfigError> {
-        load(path)
+        let wagon: WagonK6 = load(path)?;
+        wagon.check_heights().map_err(|message| ConfigError {
+            message: format!("in '{}': {message}", path.display()),
+        })?;
+        Ok(wagon)
+    }
+
+    /// The suspension's heights must stack as the bogie does: the spring seat above the rail
+    /// and below the nest's top, the pads above the seat (the side frame hangs from them).
+    fn check_heights(&self) -> Result<(), String> {
+        let g = &self.geometry;
+        let named = [
+            ("spring_seat_height", g.spring_seat_height),
+            ("nest_top_height", g.nest_top_height),
+            ("adapter_pad_height", g.adapter_pad_height),
+        ];
+        for (name, value) in named {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(format!("geometry.{name} = {value} m must be positive"));
+            }
+        }
+        if g.nest_top_height <= g.spring_seat_height {
+            return Err(format!(
+                "geometry.nest_top_height = {} m must be above spring_seat_height = {} m",
+                g.nest_top_height, g.spring_seat_height
+            ));
+        }
+        if g.adapter_pad_height <= g.spring_seat_height {
+            return Err(format!(
+                "geometry.adapter_pad_height = {} m must be above spring_seat_height = {} m (the \
+                 side frame hangs from its pads)",
+                g.adapter_pad_height, g.spring_seat_height
+            ));
+        }
+        Ok(())
     }
 
     /// Total mass: body, 2 bolsters, 4 side frames, 4 wheelsets [kg].
