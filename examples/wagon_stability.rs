@@ -13,6 +13,8 @@
 //! wagon's table, e.g. `adapter_pad.kx=7.2e6`)
 #[path = "../tests/common/mod.rs"]
 mod common;
+#[path = "../tests/common/modes.rs"]
+mod modes;
 
 use heavy_haul_train::config::default_resource_dir;
 use heavy_haul_train::vehicle::c80::WHEELSETS;
@@ -159,7 +161,6 @@ fn alignment_run(overrides: &[String], v: f64) {
 
 /// The least damped modes of the wagon linearized about its centred run at `v` [m/s].
 fn print_modes(overrides: &[String], v: f64) {
-    use nalgebra::{Complex, DMatrix, DVector};
     let mut mb = wagon(overrides);
     mb.frames[0] = FrameInputs {
         speed: v,
@@ -169,80 +170,17 @@ fn print_modes(overrides: &[String], v: f64) {
     for _ in 0..5_000 {
         mb.step(1e-4).unwrap();
     }
-    let base = mb.state().clone();
-    let dofs: Vec<(usize, usize)> = mb
-        .bodies()
-        .iter()
-        .enumerate()
-        .flat_map(|(i, b)| (0..6).filter(move |&k| !b.locked[k]).map(move |k| (i, k)))
-        .collect();
-    let n = dofs.len();
-    let mut accelerations = |q: &[f64], u: &[f64]| -> Vec<f64> {
-        let mut s = base.clone();
-        for (j, &(i, k)) in dofs.iter().enumerate() {
-            s.q[i][k] += q[j];
-            s.v[i][k] += u[j];
-        }
-        mb.set_state(s);
-        mb.update_outputs().unwrap();
-        let a = mb.accelerations();
-        dofs.iter().map(|&(i, k)| a[i][k]).collect()
-    };
-    let mut jacobian = DMatrix::<f64>::zeros(2 * n, 2 * n);
-    for j in 0..n {
-        jacobian[(j, n + j)] = 1.0;
-    }
-    let zero = vec![0.0; n];
-    for j in 0..2 * n {
-        let eps = if j < n { 1e-7 } else { 1e-6 };
-        let mut plus = zero.clone();
-        plus[j % n] = eps;
-        let (fp, fm) = if j < n {
-            let minus: Vec<f64> = plus.iter().map(|x| -x).collect();
-            (accelerations(&plus, &zero), accelerations(&minus, &zero))
-        } else {
-            let minus: Vec<f64> = plus.iter().map(|x| -x).collect();
-            (accelerations(&zero, &plus), accelerations(&zero, &minus))
-        };
-        for r in 0..n {
-            jacobian[(n + r, j)] = (fp[r] - fm[r]) / (2.0 * eps);
-        }
-    }
-    let mut modes: Vec<Complex<f64>> = jacobian
-        .complex_eigenvalues()
-        .iter()
-        .copied()
-        .filter(|l| l.im > 0.0 && (0.3..8.0).contains(&(l.im / (2.0 * std::f64::consts::PI))))
-        .collect();
-    let damping = |l: &Complex<f64>| -l.re / l.norm();
-    modes.sort_by(|a, b| damping(a).total_cmp(&damping(b)));
     println!("{v:>5.1} m/s:");
-    let complex = jacobian.map(|x| Complex::new(x, 0.0));
-    const DOF: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
-    for l in modes.iter().take(4) {
-        // Inverse iteration for the mode shape, shifted just off the eigenvalue.
-        let shifted = &complex - DMatrix::<Complex<f64>>::identity(2 * n, 2 * n) * (*l * 1.000001);
-        let lu = shifted.lu();
-        let mut x = DVector::<Complex<f64>>::from_element(2 * n, Complex::new(1.0, 0.0));
-        for _ in 0..3 {
-            x = lu.solve(&x).expect("shifted matrix invertible");
-            x /= Complex::new(x.norm(), 0.0);
-        }
-        let mut parts: Vec<(f64, usize)> = (0..n).map(|j| (x[j].norm(), j)).collect();
-        parts.sort_by(|a, b| b.0.total_cmp(&a.0));
-        let top = parts[0].0;
-        let shape: Vec<String> = parts
+    for m in modes::modes(&mut mb, 0.3..8.0).iter().take(4) {
+        let shape: Vec<String> = m
+            .shape
             .iter()
-            .take(5)
-            .map(|&(m, j)| {
-                let (i, k) = dofs[j];
-                format!("{} {} {:.2}", mb.bodies()[i].name, DOF[k], m / top)
-            })
+            .map(|(body, dof, size)| format!("{body} {dof} {size:.2}"))
             .collect();
         println!(
             "  {:.2} Hz, damping ratio {:+.3}: {}",
-            l.im / (2.0 * std::f64::consts::PI),
-            damping(l),
+            m.frequency,
+            m.damping_ratio,
             shape.join(", ")
         );
     }

@@ -2,6 +2,8 @@
 //! symmetry, and the quiet straight run.
 
 mod common;
+#[path = "common/modes.rs"]
+mod modes;
 
 use common::settled_c80;
 use heavy_haul_train::config::default_resource_dir;
@@ -112,4 +114,37 @@ fn issue_3_wagon_rolls_along_a_skewed_track_without_creep() {
         assert!((q[Y] - line).abs() < 2e-4, "y {} vs line {line}", q[Y]);
         assert!((q[YAW] - theta).abs() < 1e-4, "yaw {}", q[YAW]);
     }
+}
+
+/// Named after the finding it pins (issue 3): with the spring seat above the adapter pads the
+/// side frame was an inverted pendulum, and the bogie's lateral mode had a damping ratio of
+/// 0.002 at 22.5 m/s. Hanging from its pads, linearized about the centred run at 22.5 m/s
+/// (80 km/h), every mode of the wagon between 0.3 and 8 Hz has a damping ratio of at least 0.03
+/// (0.040 measured, the wheelsets' longitudinal mode; the bogies' lateral mode 0.06, the body's
+/// lower sway 0.12), and the least damped mode at 30 m/s, the bogie's lateral mode near 2 Hz
+/// (hunting: the linear critical speed is about 28 m/s), is less damped than that.
+#[test]
+fn issue_3_the_wagon_s_modes_are_damped_at_80_km_h() {
+    let least_damped = |v: f64| {
+        let (mut mb, _) = wagon();
+        mb.frames[0] = FrameInputs {
+            speed: v,
+            ..Default::default()
+        };
+        for _ in 0..5_000 {
+            mb.step(1e-4).unwrap();
+        }
+        let modes = modes::modes(&mut mb, 0.3..8.0);
+        println!("{v} m/s: {:?}", &modes[..2]);
+        modes[0].clone()
+    };
+    let (at_80, at_108) = (least_damped(22.5), least_damped(30.0));
+    assert!(at_80.damping_ratio >= 0.03, "{at_80:?}");
+    assert!(at_108.damping_ratio < at_80.damping_ratio, "{at_108:?}");
+    // At 30 m/s the least damped is the bogie's lateral (hunting) mode, near 2 Hz.
+    let (_, dof, _) = &at_108.shape[0];
+    assert!(
+        (1.5..3.0).contains(&at_108.frequency) && *dof == "y",
+        "{at_108:?}"
+    );
 }

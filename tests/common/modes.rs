@@ -1,0 +1,104 @@
+//! Linear modes of a multibody system running at constant speed: the Jacobian of its equations
+//! of motion by central differences of the accelerations about its present state (the smoothed
+//! friction then acts as the viscous damping it is at small amplitude), its complex eigenvalues
+//! and, by inverse iteration, the shape of each. Shared by the lateral-stability study
+//! (examples/wagon_stability.rs) and the tests that pin its findings.
+
+use heavy_haul_train::vehicle::multibody::Multibody;
+use nalgebra::{Complex, DMatrix, DVector};
+
+/// One oscillatory mode.
+#[derive(Debug, Clone)]
+pub struct Mode {
+    pub frequency: f64,
+    pub damping_ratio: f64,
+    /// The five coordinates that dominate the mode shape: (body name, dof name, relative size).
+    pub shape: Vec<(String, &'static str, f64)>,
+}
+
+const DOF: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
+
+/// The oscillatory modes of `mb` about its present state with frequencies in `band` [Hz], the
+/// least damped first.
+pub fn modes(mb: &mut Multibody, band: std::ops::Range<f64>) -> Vec<Mode> {
+    let base = mb.state().clone();
+    let dofs: Vec<(usize, usize)> = mb
+        .bodies()
+        .iter()
+        .enumerate()
+        .flat_map(|(i, b)| (0..6).filter(move |&k| !b.locked[k]).map(move |k| (i, k)))
+        .collect();
+    let n = dofs.len();
+    let mut accelerations = |q: &[f64], u: &[f64]| -> Vec<f64> {
+        let mut s = base.clone();
+        for (j, &(i, k)) in dofs.iter().enumerate() {
+            s.q[i][k] += q[j];
+            s.v[i][k] += u[j];
+        }
+        mb.set_state(s);
+        mb.update_outputs()
+            .expect("the linearization stays on the contact tables");
+        let a = mb.accelerations();
+        dofs.iter().map(|&(i, k)| a[i][k]).collect()
+    };
+    let mut jacobian = DMatrix::<f64>::zeros(2 * n, 2 * n);
+    for j in 0..n {
+        jacobian[(j, n + j)] = 1.0;
+    }
+    let zero = vec![0.0; n];
+    for j in 0..2 * n {
+        let eps = if j < n { 1e-7 } else { 1e-6 };
+        let mut plus = zero.clone();
+        plus[j % n] = eps;
+        let minus: Vec<f64> = plus.iter().map(|x| -x).collect();
+        let (fp, fm) = if j < n {
+            (accelerations(&plus, &zero), accelerations(&minus, &zero))
+        } else {
+            (accelerations(&zero, &plus), accelerations(&zero, &minus))
+        };
+        for r in 0..n {
+            jacobian[(n + r, j)] = (fp[r] - fm[r]) / (2.0 * eps);
+        }
+    }
+    mb.set_state(base);
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let mut eigenvalues: Vec<Complex<f64>> = jacobian
+        .complex_eigenvalues()
+        .iter()
+        .copied()
+        .filter(|l| l.im > 0.0 && band.contains(&(l.im / two_pi)))
+        .collect();
+    let damping = |l: &Complex<f64>| -l.re / l.norm();
+    eigenvalues.sort_by(|a, b| damping(a).total_cmp(&damping(b)));
+    let complex = jacobian.map(|x| Complex::new(x, 0.0));
+    eigenvalues
+        .iter()
+        .map(|l| {
+            // Inverse iteration for the mode shape, shifted just off the eigenvalue.
+            let shifted =
+                &complex - DMatrix::<Complex<f64>>::identity(2 * n, 2 * n) * (*l * 1.000001);
+            let lu = shifted.lu();
+            let mut x = DVector::<Complex<f64>>::from_element(2 * n, Complex::new(1.0, 0.0));
+            for _ in 0..3 {
+                x = lu.solve(&x).expect("shifted matrix invertible");
+                x /= Complex::new(x.norm(), 0.0);
+            }
+            let mut parts: Vec<(f64, usize)> = (0..n).map(|j| (x[j].norm(), j)).collect();
+            parts.sort_by(|a, b| b.0.total_cmp(&a.0));
+            let top = parts[0].0;
+            let shape = parts
+                .iter()
+                .take(5)
+                .map(|&(m, j)| {
+                    let (i, k) = dofs[j];
+                    (mb.bodies()[i].name.clone(), DOF[k], m / top)
+                })
+                .collect();
+            Mode {
+                frequency: l.im / two_pi,
+                damping_ratio: damping(l),
+                shape,
+            }
+        })
+        .collect()
+}
