@@ -8,22 +8,21 @@
 //! friction acts as the viscous damping it is at small amplitude) and prints the least damped
 //! modes between 0.3 and 8 Hz with the bodies' coordinates that dominate each.
 //!
-//! `cargo run --release --example wagon_stability -- [--alignment | --modes] [SPEED ...]
-//! [section.key=value ...]` (m/s, default 10 to 35; each override replaces one number of the
-//! wagon's table, e.g. `adapter_pad.kx=7.2e6`)
+//! `cargo run --release --example wagon_stability -- [--hxd1] [--alignment | --modes] [SPEED ...]
+//! [section.key=value ...]` (m/s, default 10 to 35; `--hxd1` studies the locomotive instead;
+//! each override replaces one number of the vehicle's table, e.g. `adapter_pad.kx=7.2e6`)
 #[path = "../tests/common/mod.rs"]
 mod common;
 #[path = "../tests/common/modes.rs"]
 mod modes;
 
 use heavy_haul_train::config::default_resource_dir;
-use heavy_haul_train::vehicle::c80::WHEELSETS;
-use heavy_haul_train::vehicle::multibody::{CentreLine, FrameInputs, Multibody, Y};
-use heavy_haul_train::vehicle::WagonK6;
+use heavy_haul_train::vehicle::multibody::{CentreLine, FrameInputs, Multibody, X, Y};
+use heavy_haul_train::vehicle::{LocomotiveSection, WagonK6};
 
-/// The wagon's table with `section.key=value` overrides applied (a study of one parameter).
-fn wagon_table(overrides: &[String]) -> WagonK6 {
-    let path = default_resource_dir().join("vehicles_3d/C80_K6_loaded.toml");
+/// The vehicle's table with `section.key=value` overrides applied (a study of one parameter).
+fn table<T: serde::de::DeserializeOwned>(file: &str, overrides: &[String]) -> T {
+    let path = default_resource_dir().join("vehicles_3d").join(file);
     let mut table: toml::Table = std::fs::read_to_string(path).unwrap().parse().unwrap();
     for o in overrides {
         let (key, value) = o.split_once('=').expect("section.key=value");
@@ -38,16 +37,37 @@ fn wagon_table(overrides: &[String]) -> WagonK6 {
     table.try_into().unwrap()
 }
 
-fn wagon(overrides: &[String]) -> Multibody {
-    common::settled_c80(&wagon_table(overrides))
+/// The loaded C80, or with `locomotive` the HXD1 (both sections), settled at rest.
+fn vehicle(locomotive: bool, overrides: &[String]) -> Multibody {
+    if locomotive {
+        common::settled_hxd1(&table::<LocomotiveSection>("HXD1_section.toml", overrides))
+    } else {
+        common::settled_c80(&table::<WagonK6>("C80_K6_loaded.toml", overrides))
+    }
+}
+
+/// Runs at `speed` [m/s] on every frame of the system.
+fn set_speed(mb: &mut Multibody, speed: f64) {
+    for f in mb.frames.iter_mut() {
+        *f = FrameInputs {
+            speed,
+            ..Default::default()
+        };
+    }
+}
+
+/// The wheelsets' body indices, from the front.
+fn wheelset_bodies(mb: &Multibody) -> Vec<usize> {
+    mb.wheelsets().iter().map(|w| w.body).collect()
 }
 
 fn main() {
     let alignment = std::env::args().any(|a| a == "--alignment");
     let modes = std::env::args().any(|a| a == "--modes");
+    let loco = std::env::args().any(|a| a == "--hxd1");
     let (overrides, speeds): (Vec<String>, Vec<String>) = std::env::args()
         .skip(1)
-        .filter(|a| a != "--alignment" && a != "--modes")
+        .filter(|a| a != "--alignment" && a != "--modes" && a != "--hxd1")
         .partition(|a| a.contains('='));
     let speeds: Vec<f64> = speeds
         .iter()
@@ -59,22 +79,20 @@ fn main() {
         speeds
     };
     if alignment {
-        alignment_run(&overrides, speeds[0]);
+        alignment_run(loco, &overrides, speeds[0]);
         return;
     }
     if modes {
         for v in speeds {
-            print_modes(&overrides, v);
+            print_modes(loco, &overrides, v);
         }
         return;
     }
     for v in speeds {
-        let mut mb = wagon(&overrides);
-        mb.frames[0] = FrameInputs {
-            speed: v,
-            ..Default::default()
-        };
-        for &w in &WHEELSETS {
+        let mut mb = vehicle(loco, &overrides);
+        set_speed(&mut mb, v);
+        let wheelsets = wheelset_bodies(&mb);
+        for &w in &wheelsets {
             mb.state_mut().q[w][Y] += 3e-3;
         }
         let mut line = format!("{v:>5.1} m/s:");
@@ -86,7 +104,7 @@ fn main() {
                     line += &format!(" {e:?}");
                     break;
                 }
-                let y = mb.state().q[WHEELSETS[0]][Y];
+                let y = mb.state().q[wheelsets[0]][Y];
                 if _second >= 6 {
                     if (y > 0.0) != (last > 0.0) {
                         crossings += 1;
@@ -108,19 +126,20 @@ fn main() {
 }
 
 /// The wagon over the class-6 alignment alone (smooth run-in over 50 m).
-fn alignment_run(overrides: &[String], v: f64) {
+fn alignment_run(locomotive: bool, overrides: &[String], v: f64) {
     use heavy_haul_train::track::irregularity::{IrregularityParams, TrackIrregularity};
     let p = IrregularityParams::load(
         &default_resource_dir().join("track/irregularity_fra_class6.toml"),
     )
     .unwrap();
     let track = TrackIrregularity::generate(&p, 4096.0).unwrap();
-    let mut mb = wagon(overrides);
-    mb.frames[0] = FrameInputs {
-        speed: v,
-        ..Default::default()
-    };
-    let offsets = [4.1 + 0.915, 4.1 - 0.915, -4.1 + 0.915, -4.1 - 0.915];
+    let mut mb = vehicle(locomotive, overrides);
+    set_speed(&mut mb, v);
+    let wheelsets = wheelset_bodies(&mb);
+    let offsets: Vec<f64> = wheelsets
+        .iter()
+        .map(|&w| mb.bodies()[w].position[X])
+        .collect();
     let h = 1e-4;
     let mut t = 0.0;
     for second in 0..15 {
@@ -143,11 +162,12 @@ fn alignment_run(overrides: &[String], v: f64) {
             t += h;
             mb.update_outputs().unwrap();
             for (w, f) in mb.wheel_forces().iter().enumerate() {
+                let static_load = mb.wheelsets()[w].static_wheel_load;
                 for wheel in &f.wheels {
                     qp = qp.max((wheel.lateral / wheel.vertical).abs());
-                    dpp = dpp.max(1.0 - wheel.vertical / 122.6e3);
+                    dpp = dpp.max(1.0 - wheel.vertical / static_load);
                 }
-                y = y.max((mb.state().q[WHEELSETS[w]][Y] - mb.track_shift[w].offset).abs());
+                y = y.max((mb.state().q[wheelsets[w]][Y] - mb.track_shift[w].offset).abs());
             }
         }
         println!(
@@ -160,12 +180,9 @@ fn alignment_run(overrides: &[String], v: f64) {
 }
 
 /// The least damped modes of the wagon linearized about its centred run at `v` [m/s].
-fn print_modes(overrides: &[String], v: f64) {
-    let mut mb = wagon(overrides);
-    mb.frames[0] = FrameInputs {
-        speed: v,
-        ..Default::default()
-    };
+fn print_modes(locomotive: bool, overrides: &[String], v: f64) {
+    let mut mb = vehicle(locomotive, overrides);
+    set_speed(&mut mb, v);
     // Let the longitudinal and vertical running state settle (the run stays centred).
     for _ in 0..5_000 {
         mb.step(1e-4).unwrap();

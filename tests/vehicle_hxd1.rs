@@ -3,36 +3,17 @@
 
 mod common;
 
-use common::nominal_gauge_rails;
+use common::settled_hxd1;
 use heavy_haul_train::config::default_resource_dir;
 use heavy_haul_train::train::GRAVITY;
-use heavy_haul_train::vehicle::assembly::{contact_geometry, ContactSetting};
-use heavy_haul_train::vehicle::hxd1::{car_body, hxd1};
-use heavy_haul_train::vehicle::multibody::{Multibody, MultibodyState, Z};
-use heavy_haul_train::vehicle::{CouplerParams3d, LocomotiveSection};
+use heavy_haul_train::vehicle::hxd1::car_body;
+use heavy_haul_train::vehicle::multibody::{Multibody, Z};
+use heavy_haul_train::vehicle::LocomotiveSection;
 
 fn locomotive() -> (Multibody, LocomotiveSection) {
     let dir = default_resource_dir();
     let l = LocomotiveSection::load(&dir.join("vehicles_3d/HXD1_section.toml")).unwrap();
-    let c = CouplerParams3d::load(&dir.join("vehicles_3d/couplers_3d.toml")).unwrap();
-    let rails = nominal_gauge_rails();
-    let g = contact_geometry(
-        &dir,
-        &l.wheel.profile,
-        l.wheel.back_to_back,
-        l.geometry.wheel_radius,
-        &rails,
-    )
-    .unwrap();
-    let a = hxd1(&l, &c, g, &ContactSetting { friction: 0.3 });
-    let n = a.guess.len();
-    let mut mb = Multibody::new(a.bodies, a.elements, a.wheelsets, a.internal_couplers);
-    mb.settle(MultibodyState {
-        q: a.guess,
-        v: vec![[0.0; 6]; n],
-    })
-    .unwrap();
-    (mb, l)
+    (settled_hxd1(&l), l)
 }
 
 /// At rest the 16 wheel loads sum to the locomotive's 200 t·g and are equal.

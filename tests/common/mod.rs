@@ -391,3 +391,39 @@ pub fn settled_c80(
     mb.settle(guess).expect("the wagon settles");
     mb
 }
+
+/// The HXD1 locomotive (both sections) of table `section` alone on the nominal-gauge rails,
+/// friction 0.3, settled in its static equilibrium on level track.
+pub fn settled_hxd1(
+    section: &heavy_haul_train::vehicle::LocomotiveSection,
+) -> heavy_haul_train::vehicle::multibody::Multibody {
+    use heavy_haul_train::config::default_resource_dir;
+    use heavy_haul_train::vehicle::assembly::{contact_geometry, ContactSetting};
+    use heavy_haul_train::vehicle::multibody::{Multibody, MultibodyState};
+    let dir = default_resource_dir();
+    let couplers =
+        heavy_haul_train::vehicle::CouplerParams3d::load(&dir.join("vehicles_3d/couplers_3d.toml"))
+            .expect("the coupler table");
+    let geometry = contact_geometry(
+        &dir,
+        &section.wheel.profile,
+        section.wheel.back_to_back,
+        section.geometry.wheel_radius,
+        &nominal_gauge_rails(),
+    )
+    .expect("the locomotive's contact tables");
+    let a = heavy_haul_train::vehicle::hxd1::hxd1(
+        section,
+        &couplers,
+        geometry,
+        &ContactSetting { friction: 0.3 },
+    );
+    let n = a.guess.len();
+    let mut mb = Multibody::new(a.bodies, a.elements, a.wheelsets, a.internal_couplers);
+    mb.settle(MultibodyState {
+        q: a.guess,
+        v: vec![[0.0; 6]; n],
+    })
+    .expect("the locomotive settles");
+    mb
+}
