@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table of heavy_haul_train (src/variables.rs) for one formation; do not edit by hand -->
-<fmiModelDescription fmiVersion="2.0" modelName="HeavyHaulTrain" guid="{03138edd-108c-a1e8-d938-b36cc5abbd95}" description="Combined 2x10^4 t train: HXD1 + 105 C80 (loaded) + HXD1 + 105 C80 (loaded)" version="0.1.0" license="MIT" generationTool="heavy_haul_train 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HeavyHaulTrain" guid="{5ef3f076-3ed3-461c-729f-82a76602d449}" description="Combined 2x10^4 t train: HXD1 + 105 C80 (loaded) + HXD1 + 105 C80 (loaded)" version="0.1.0" license="MIT" generationTool="heavy_haul_train 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HeavyHaulTrain" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -8693,7 +8693,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2161 -->
-    <ScalarVariable name="focus[1].wheelset[1].left.QP" valueReference="2160" description="Vehicle 107, wheelset 1, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[1].left.QP" valueReference="2160" description="Vehicle 107, wheelset 1, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2162 -->
@@ -8717,7 +8717,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2167 -->
-    <ScalarVariable name="focus[1].wheelset[1].right.QP" valueReference="2166" description="Vehicle 107, wheelset 1, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[1].right.QP" valueReference="2166" description="Vehicle 107, wheelset 1, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2168 -->
@@ -8745,7 +8745,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2174 -->
-    <ScalarVariable name="focus[1].wheelset[2].left.QP" valueReference="2173" description="Vehicle 107, wheelset 2, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[2].left.QP" valueReference="2173" description="Vehicle 107, wheelset 2, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2175 -->
@@ -8769,7 +8769,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2180 -->
-    <ScalarVariable name="focus[1].wheelset[2].right.QP" valueReference="2179" description="Vehicle 107, wheelset 2, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[2].right.QP" valueReference="2179" description="Vehicle 107, wheelset 2, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2181 -->
@@ -8797,7 +8797,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2187 -->
-    <ScalarVariable name="focus[1].wheelset[3].left.QP" valueReference="2186" description="Vehicle 107, wheelset 3, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[3].left.QP" valueReference="2186" description="Vehicle 107, wheelset 3, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2188 -->
@@ -8821,7 +8821,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2193 -->
-    <ScalarVariable name="focus[1].wheelset[3].right.QP" valueReference="2192" description="Vehicle 107, wheelset 3, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[3].right.QP" valueReference="2192" description="Vehicle 107, wheelset 3, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2194 -->
@@ -8849,7 +8849,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2200 -->
-    <ScalarVariable name="focus[1].wheelset[4].left.QP" valueReference="2199" description="Vehicle 107, wheelset 4, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[4].left.QP" valueReference="2199" description="Vehicle 107, wheelset 4, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2201 -->
@@ -8873,7 +8873,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2206 -->
-    <ScalarVariable name="focus[1].wheelset[4].right.QP" valueReference="2205" description="Vehicle 107, wheelset 4, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[4].right.QP" valueReference="2205" description="Vehicle 107, wheelset 4, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2207 -->
@@ -8901,7 +8901,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2213 -->
-    <ScalarVariable name="focus[1].wheelset[5].left.QP" valueReference="2212" description="Vehicle 107, wheelset 5, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[5].left.QP" valueReference="2212" description="Vehicle 107, wheelset 5, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2214 -->
@@ -8925,7 +8925,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2219 -->
-    <ScalarVariable name="focus[1].wheelset[5].right.QP" valueReference="2218" description="Vehicle 107, wheelset 5, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[5].right.QP" valueReference="2218" description="Vehicle 107, wheelset 5, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2220 -->
@@ -8953,7 +8953,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2226 -->
-    <ScalarVariable name="focus[1].wheelset[6].left.QP" valueReference="2225" description="Vehicle 107, wheelset 6, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[6].left.QP" valueReference="2225" description="Vehicle 107, wheelset 6, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2227 -->
@@ -8977,7 +8977,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2232 -->
-    <ScalarVariable name="focus[1].wheelset[6].right.QP" valueReference="2231" description="Vehicle 107, wheelset 6, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[6].right.QP" valueReference="2231" description="Vehicle 107, wheelset 6, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2233 -->
@@ -9005,7 +9005,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2239 -->
-    <ScalarVariable name="focus[1].wheelset[7].left.QP" valueReference="2238" description="Vehicle 107, wheelset 7, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[7].left.QP" valueReference="2238" description="Vehicle 107, wheelset 7, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2240 -->
@@ -9029,7 +9029,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2245 -->
-    <ScalarVariable name="focus[1].wheelset[7].right.QP" valueReference="2244" description="Vehicle 107, wheelset 7, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[7].right.QP" valueReference="2244" description="Vehicle 107, wheelset 7, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2246 -->
@@ -9057,7 +9057,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2252 -->
-    <ScalarVariable name="focus[1].wheelset[8].left.QP" valueReference="2251" description="Vehicle 107, wheelset 8, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[8].left.QP" valueReference="2251" description="Vehicle 107, wheelset 8, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2253 -->
@@ -9081,7 +9081,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2258 -->
-    <ScalarVariable name="focus[1].wheelset[8].right.QP" valueReference="2257" description="Vehicle 107, wheelset 8, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[1].wheelset[8].right.QP" valueReference="2257" description="Vehicle 107, wheelset 8, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2259 -->
@@ -9113,7 +9113,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2266 -->
-    <ScalarVariable name="focus[2].wheelset[1].left.QP" valueReference="2265" description="Vehicle 106, wheelset 1, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[1].left.QP" valueReference="2265" description="Vehicle 106, wheelset 1, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2267 -->
@@ -9137,7 +9137,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2272 -->
-    <ScalarVariable name="focus[2].wheelset[1].right.QP" valueReference="2271" description="Vehicle 106, wheelset 1, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[1].right.QP" valueReference="2271" description="Vehicle 106, wheelset 1, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2273 -->
@@ -9165,7 +9165,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2279 -->
-    <ScalarVariable name="focus[2].wheelset[2].left.QP" valueReference="2278" description="Vehicle 106, wheelset 2, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[2].left.QP" valueReference="2278" description="Vehicle 106, wheelset 2, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2280 -->
@@ -9189,7 +9189,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2285 -->
-    <ScalarVariable name="focus[2].wheelset[2].right.QP" valueReference="2284" description="Vehicle 106, wheelset 2, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[2].right.QP" valueReference="2284" description="Vehicle 106, wheelset 2, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2286 -->
@@ -9217,7 +9217,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2292 -->
-    <ScalarVariable name="focus[2].wheelset[3].left.QP" valueReference="2291" description="Vehicle 106, wheelset 3, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[3].left.QP" valueReference="2291" description="Vehicle 106, wheelset 3, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2293 -->
@@ -9241,7 +9241,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2298 -->
-    <ScalarVariable name="focus[2].wheelset[3].right.QP" valueReference="2297" description="Vehicle 106, wheelset 3, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[3].right.QP" valueReference="2297" description="Vehicle 106, wheelset 3, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2299 -->
@@ -9269,7 +9269,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2305 -->
-    <ScalarVariable name="focus[2].wheelset[4].left.QP" valueReference="2304" description="Vehicle 106, wheelset 4, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[4].left.QP" valueReference="2304" description="Vehicle 106, wheelset 4, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2306 -->
@@ -9293,7 +9293,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2311 -->
-    <ScalarVariable name="focus[2].wheelset[4].right.QP" valueReference="2310" description="Vehicle 106, wheelset 4, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[2].wheelset[4].right.QP" valueReference="2310" description="Vehicle 106, wheelset 4, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2312 -->
@@ -9325,7 +9325,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2319 -->
-    <ScalarVariable name="focus[3].wheelset[1].left.QP" valueReference="2318" description="Vehicle 108, wheelset 1, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[1].left.QP" valueReference="2318" description="Vehicle 108, wheelset 1, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2320 -->
@@ -9349,7 +9349,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2325 -->
-    <ScalarVariable name="focus[3].wheelset[1].right.QP" valueReference="2324" description="Vehicle 108, wheelset 1, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[1].right.QP" valueReference="2324" description="Vehicle 108, wheelset 1, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2326 -->
@@ -9377,7 +9377,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2332 -->
-    <ScalarVariable name="focus[3].wheelset[2].left.QP" valueReference="2331" description="Vehicle 108, wheelset 2, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[2].left.QP" valueReference="2331" description="Vehicle 108, wheelset 2, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2333 -->
@@ -9401,7 +9401,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2338 -->
-    <ScalarVariable name="focus[3].wheelset[2].right.QP" valueReference="2337" description="Vehicle 108, wheelset 2, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[2].right.QP" valueReference="2337" description="Vehicle 108, wheelset 2, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2339 -->
@@ -9429,7 +9429,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2345 -->
-    <ScalarVariable name="focus[3].wheelset[3].left.QP" valueReference="2344" description="Vehicle 108, wheelset 3, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[3].left.QP" valueReference="2344" description="Vehicle 108, wheelset 3, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2346 -->
@@ -9453,7 +9453,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2351 -->
-    <ScalarVariable name="focus[3].wheelset[3].right.QP" valueReference="2350" description="Vehicle 108, wheelset 3, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[3].right.QP" valueReference="2350" description="Vehicle 108, wheelset 3, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2352 -->
@@ -9481,7 +9481,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2358 -->
-    <ScalarVariable name="focus[3].wheelset[4].left.QP" valueReference="2357" description="Vehicle 108, wheelset 4, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[4].left.QP" valueReference="2357" description="Vehicle 108, wheelset 4, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2359 -->
@@ -9505,7 +9505,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2364 -->
-    <ScalarVariable name="focus[3].wheelset[4].right.QP" valueReference="2363" description="Vehicle 108, wheelset 4, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[3].wheelset[4].right.QP" valueReference="2363" description="Vehicle 108, wheelset 4, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2365 -->
@@ -9537,7 +9537,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2372 -->
-    <ScalarVariable name="focus[4].wheelset[1].left.QP" valueReference="2371" description="Vehicle 169, wheelset 1, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[4].wheelset[1].left.QP" valueReference="2371" description="Vehicle 169, wheelset 1, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2373 -->
@@ -9561,7 +9561,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2378 -->
-    <ScalarVariable name="focus[4].wheelset[1].right.QP" valueReference="2377" description="Vehicle 169, wheelset 1, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[4].wheelset[1].right.QP" valueReference="2377" description="Vehicle 169, wheelset 1, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2379 -->
@@ -9589,7 +9589,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2385 -->
-    <ScalarVariable name="focus[4].wheelset[2].left.QP" valueReference="2384" description="Vehicle 169, wheelset 2, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[4].wheelset[2].left.QP" valueReference="2384" description="Vehicle 169, wheelset 2, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2386 -->
@@ -9613,7 +9613,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2391 -->
-    <ScalarVariable name="focus[4].wheelset[2].right.QP" valueReference="2390" description="Vehicle 169, wheelset 2, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[4].wheelset[2].right.QP" valueReference="2390" description="Vehicle 169, wheelset 2, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2392 -->
@@ -9641,7 +9641,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2398 -->
-    <ScalarVariable name="focus[4].wheelset[3].left.QP" valueReference="2397" description="Vehicle 169, wheelset 3, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[4].wheelset[3].left.QP" valueReference="2397" description="Vehicle 169, wheelset 3, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2399 -->
@@ -9665,7 +9665,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2404 -->
-    <ScalarVariable name="focus[4].wheelset[3].right.QP" valueReference="2403" description="Vehicle 169, wheelset 3, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[4].wheelset[3].right.QP" valueReference="2403" description="Vehicle 169, wheelset 3, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2405 -->
@@ -9693,7 +9693,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2411 -->
-    <ScalarVariable name="focus[4].wheelset[4].left.QP" valueReference="2410" description="Vehicle 169, wheelset 4, left wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[4].wheelset[4].left.QP" valueReference="2410" description="Vehicle 169, wheelset 4, left wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2412 -->
@@ -9717,7 +9717,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 2417 -->
-    <ScalarVariable name="focus[4].wheelset[4].right.QP" valueReference="2416" description="Vehicle 169, wheelset 4, right wheel: derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="focus[4].wheelset[4].right.QP" valueReference="2416" description="Vehicle 169, wheelset 4, right wheel: derailment coefficient Q/P, signed as Q (positive outward: a wheel pushing its flange against the rail has Q/P &gt; 0, the value Nadal&apos;s limit applies to); 0 for an unloaded wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 2418 -->

@@ -932,7 +932,14 @@ fn push_focus_variables(
                         Some("kN"),
                         "lateral wheel–rail force on the rail, positive outward (field side)",
                     ),
-                    ("QP", Some("1"), None, "derailment coefficient Q/P"),
+                    (
+                        "QP",
+                        Some("1"),
+                        None,
+                        "derailment coefficient Q/P, signed as Q (positive outward: a wheel \
+                         pushing its flange against the rail has Q/P > 0, the value Nadal's \
+                         limit applies to); 0 for an unloaded wheel",
+                    ),
                     (
                         "dPP",
                         Some("1"),
