@@ -118,25 +118,34 @@ fn coupler_tables_give_the_paper_s_free_swing_limit() {
     assert!(p.wagon.centring_arm > p.wagon.coupler_length);
 }
 
-#[test]
-fn a_table_with_an_unknown_field_is_refused_with_the_file_named() {
+/// Loads the C80 table with `from` replaced by `to`, from a file `name` in a scratch folder.
+fn load_c80_variant(
+    name: &str,
+    from: &str,
+    to: &str,
+) -> Result<WagonK6, heavy_haul_train::config::ConfigError> {
     let dir = std::env::temp_dir().join(format!("hht-v3d-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let src = default_resource_dir()
         .join("vehicles_3d")
         .join("C80_K6_loaded.toml");
-    let text = std::fs::read_to_string(src)
-        .unwrap()
-        .replace("[gib]", "[gib]\nclearence = 0.01");
-    let path = dir.join("bad.toml");
-    std::fs::write(&path, text).unwrap();
-    let e = WagonK6::load(&path).unwrap_err();
+    let text = std::fs::read_to_string(src).unwrap();
+    assert!(text.contains(from), "the table has no '{from}'");
+    let path = dir.join(name);
+    std::fs::write(&path, text.replace(from, to)).unwrap();
+    let loaded = WagonK6::load(&path);
+    let _ = std::fs::remove_file(&path);
+    loaded
+}
+
+#[test]
+fn a_table_with_an_unknown_field_is_refused_with_the_file_named() {
+    let e = load_c80_variant("bad.toml", "[gib]", "[gib]\nclearence = 0.01").unwrap_err();
     assert!(
         e.message.contains("bad.toml") && e.message.contains("clearence"),
         "{}",
         e.message
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// The suspension heights must stack as the bogie does: a spring seat at or above the pads (an
@@ -144,12 +153,6 @@ fn a_table_with_an_unknown_field_is_refused_with_the_file_named() {
 /// is refused with the field and the value named.
 #[test]
 fn a_c80_table_with_heights_out_of_order_is_refused() {
-    let dir = std::env::temp_dir().join(format!("hht-v3d-heights-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let src = default_resource_dir()
-        .join("vehicles_3d")
-        .join("C80_K6_loaded.toml");
-    let text = std::fs::read_to_string(src).unwrap();
     let cases = [
         (
             "spring_seat_height = 0.33 ",
@@ -164,10 +167,7 @@ fn a_c80_table_with_heights_out_of_order_is_refused() {
         ),
     ];
     for (from, to, value) in cases {
-        assert!(text.contains(from), "{from}");
-        let path = dir.join("heights.toml");
-        std::fs::write(&path, text.replace(from, to)).unwrap();
-        let e = WagonK6::load(&path).unwrap_err();
+        let e = load_c80_variant("heights.toml", from, to).unwrap_err();
         let field = from.split(' ').next().unwrap();
         assert!(
             e.message.contains(field) && e.message.contains(value),
@@ -175,5 +175,4 @@ fn a_c80_table_with_heights_out_of_order_is_refused() {
             e.message
         );
     }
-    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -357,39 +357,62 @@ pub fn nominal_gauge_rails() -> heavy_haul_train::vehicle::assembly::RailSetting
     }
 }
 
+/// The coupler table and the contact tables of a wheel (profile, back-to-back [m], radius [m])
+/// on the nominal-gauge rails: what a stand-alone vehicle is assembled with.
+fn stand_alone_parts(
+    profile: &str,
+    back_to_back: f64,
+    radius: f64,
+) -> (
+    heavy_haul_train::vehicle::CouplerParams3d,
+    std::sync::Arc<heavy_haul_train::vehicle::contact::ContactGeometry>,
+) {
+    use heavy_haul_train::config::default_resource_dir;
+    let dir = default_resource_dir();
+    let couplers =
+        heavy_haul_train::vehicle::CouplerParams3d::load(&dir.join("vehicles_3d/couplers_3d.toml"))
+            .expect("the coupler table");
+    let geometry = heavy_haul_train::vehicle::assembly::contact_geometry(
+        &dir,
+        profile,
+        back_to_back,
+        radius,
+        &nominal_gauge_rails(),
+    )
+    .expect("the contact tables");
+    (couplers, geometry)
+}
+
+/// A stand-alone vehicle's multibody system, settled in its static equilibrium on level track.
+fn settled_alone(
+    a: heavy_haul_train::vehicle::assembly::Assembly,
+) -> heavy_haul_train::vehicle::multibody::Multibody {
+    use heavy_haul_train::vehicle::multibody::{Multibody, MultibodyState};
+    let n = a.guess.len();
+    let mut mb = Multibody::new(a.bodies, a.elements, a.wheelsets, a.internal_couplers);
+    mb.settle(MultibodyState {
+        q: a.guess,
+        v: vec![[0.0; 6]; n],
+    })
+    .expect("the vehicle settles");
+    mb
+}
+
 /// The C80 of table `wagon` alone on the nominal-gauge rails, friction 0.3, settled in its
 /// static equilibrium on level track.
 pub fn settled_c80(
     wagon: &heavy_haul_train::vehicle::WagonK6,
 ) -> heavy_haul_train::vehicle::multibody::Multibody {
-    use heavy_haul_train::config::default_resource_dir;
-    use heavy_haul_train::vehicle::assembly::{contact_geometry, ContactSetting};
-    use heavy_haul_train::vehicle::multibody::{Multibody, MultibodyState};
-    let dir = default_resource_dir();
-    let couplers =
-        heavy_haul_train::vehicle::CouplerParams3d::load(&dir.join("vehicles_3d/couplers_3d.toml"))
-            .expect("the coupler table");
-    let geometry = contact_geometry(
-        &dir,
-        &wagon.wheel.profile,
-        wagon.wheel.back_to_back,
-        wagon.geometry.wheel_radius,
-        &nominal_gauge_rails(),
-    )
-    .expect("the wagon's contact tables");
-    let a = heavy_haul_train::vehicle::c80::c80(
+    use heavy_haul_train::vehicle::assembly::ContactSetting;
+    let w = &wagon.wheel;
+    let (couplers, geometry) =
+        stand_alone_parts(&w.profile, w.back_to_back, wagon.geometry.wheel_radius);
+    settled_alone(heavy_haul_train::vehicle::c80::c80(
         wagon,
         &couplers,
         geometry,
         &ContactSetting { friction: 0.3 },
-    );
-    let mut mb = Multibody::new(a.bodies, a.elements, a.wheelsets, vec![]);
-    let guess = MultibodyState {
-        q: a.guess.clone(),
-        v: vec![[0.0; 6]; a.guess.len()],
-    };
-    mb.settle(guess).expect("the wagon settles");
-    mb
+    ))
 }
 
 /// The HXD1 locomotive (both sections) of table `section` alone on the nominal-gauge rails,
@@ -397,33 +420,14 @@ pub fn settled_c80(
 pub fn settled_hxd1(
     section: &heavy_haul_train::vehicle::LocomotiveSection,
 ) -> heavy_haul_train::vehicle::multibody::Multibody {
-    use heavy_haul_train::config::default_resource_dir;
-    use heavy_haul_train::vehicle::assembly::{contact_geometry, ContactSetting};
-    use heavy_haul_train::vehicle::multibody::{Multibody, MultibodyState};
-    let dir = default_resource_dir();
-    let couplers =
-        heavy_haul_train::vehicle::CouplerParams3d::load(&dir.join("vehicles_3d/couplers_3d.toml"))
-            .expect("the coupler table");
-    let geometry = contact_geometry(
-        &dir,
-        &section.wheel.profile,
-        section.wheel.back_to_back,
-        section.geometry.wheel_radius,
-        &nominal_gauge_rails(),
-    )
-    .expect("the locomotive's contact tables");
-    let a = heavy_haul_train::vehicle::hxd1::hxd1(
+    use heavy_haul_train::vehicle::assembly::ContactSetting;
+    let w = &section.wheel;
+    let (couplers, geometry) =
+        stand_alone_parts(&w.profile, w.back_to_back, section.geometry.wheel_radius);
+    settled_alone(heavy_haul_train::vehicle::hxd1::hxd1(
         section,
         &couplers,
         geometry,
         &ContactSetting { friction: 0.3 },
-    );
-    let n = a.guess.len();
-    let mut mb = Multibody::new(a.bodies, a.elements, a.wheelsets, a.internal_couplers);
-    mb.settle(MultibodyState {
-        q: a.guess,
-        v: vec![[0.0; 6]; n],
-    })
-    .expect("the locomotive settles");
-    mb
+    ))
 }
