@@ -34,6 +34,11 @@
 //! named after the issue). Left out on purpose: the rails' lateral velocity in the
 //! creepages, where it is the creep damper f₂₂/V against that small mass (loop gain
 //! f₂₂ h/(V m) ≈ 4 at 10 m/s: it put 3.4 % of noise on the wheel loads of a smooth cruise).
+//! Solved implicitly at the contact (the creep damper in series with the head's velocity
+//! compliance within the step, as the Hertz spring with the vertical one) it is clean only if
+//! the lateral rails step with the vehicles: with the lateral system at 4× the step the smooth
+//! 10 m/s cruise's wheel loads strayed by 17 % from the rigid track's, at 1× by 1.4 %, at
+//! half again the cost of the elastic run (tried in session 5, not kept).
 //! The centre line follows the mean of the two heads and the gauge their spread, through the
 //! contact tables' gauge grid (`[focus.rails] gauge_widenings`).
 //!
