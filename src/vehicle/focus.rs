@@ -35,10 +35,14 @@
 //! creepages, where it is the creep damper f₂₂/V against that small mass (loop gain
 //! f₂₂ h/(V m) ≈ 4 at 10 m/s: it put 3.4 % of noise on the wheel loads of a smooth cruise).
 //! Solved implicitly at the contact (the creep damper in series with the head's velocity
-//! compliance within the step, as the Hertz spring with the vertical one) it is clean only if
-//! the lateral rails step with the vehicles: with the lateral system at 4× the step the smooth
-//! 10 m/s cruise's wheel loads strayed by 17 % from the rigid track's, at 1× by 1.4 %, at
-//! half again the cost of the elastic run (tried in session 5, not kept).
+//! compliance within the lateral system's step H, as the Hertz spring with the vertical rail;
+//! the free velocity less the response to the load the lateral system last stepped under),
+//! the smooth 10 m/s cruise's largest wheel-load difference from the rigid track was 1.2 % at
+//! H = 0.5×10⁻⁴ s, 1.3 % at 10⁻⁴ s, 6–11 % at 2×10⁻⁴ s and 0.32 % (as without it) at
+//! 4×10⁻⁴ s: not convergent in H. The head's light, fast lateral modes under a damper of
+//! 10⁶ N s/m need that damper inside the lateral system's implicit matrix (a rank-one update per
+//! wheel, refreshed as the wheels move), not in series at the contact (tried in session 5, not
+//! kept).
 //! The centre line follows the mean of the two heads and the gauge their spread, through the
 //! contact tables' gauge grid (`[focus.rails] gauge_widenings`).
 //!
