@@ -1100,10 +1100,11 @@ impl WheelRailContact {
     /// (applied to the wheelset about +y, e.g. a brake torque < 0 while rolling forward): the
     /// wheelset's spin equilibrium, for models without a spin degree of freedom. The spin mode's
     /// time constant (≈ 0.5 ms at 20 m/s for a wagon wheelset) is far below the lateral dynamics,
-    /// so solving it quasi-statically removes the stiffest creep mode. The root is bracketed by
-    /// the spins at which each wheel rolls without longitudinal slip and refined by the
-    /// Illinois method to 1e-13 relative; if `torque` exceeds what friction can carry, the
-    /// bracket's end nearest to balance is returned.
+    /// so solving it quasi-statically removes the stiffest creep mode. The root is found by
+    /// Newton's method from the unsaturated balance (`newton_spin`) to 1e-13 relative; where
+    /// that fails (near adhesion) it is bracketed by the spins at which each wheel rolls without
+    /// longitudinal slip and refined by the Illinois method; if `torque` exceeds what friction
+    /// can carry, the bracket's end nearest to balance is returned.
     pub fn spin_equilibrium(&self, state: &ContactState, torque: f64) -> f64 {
         let free_roll = |w: &WheelContact| {
             if w.slip_per_spin[0] != 0.0 {
