@@ -170,16 +170,24 @@ pub fn shen_hedrick_elkins(linear: CreepForce, friction_limit: f64) -> CreepForc
     if beta == 0.0 || friction_limit <= 0.0 {
         return CreepForce::default();
     }
-    let x = beta / friction_limit;
-    let saturated = if x <= 3.0 {
-        friction_limit * (x - x * x / 3.0 + x * x * x / 27.0)
-    } else {
-        friction_limit
-    };
+    let (saturated, _) = saturated_resultant(beta, friction_limit);
     let scale = saturated / beta;
     CreepForce {
         longitudinal: linear.longitudinal * scale,
         lateral: linear.lateral * scale,
+    }
+}
+
+/// The saturated resultant φ(β) = μN·(x − x²/3 + x³/27), x = β/μN, and its slope
+/// φ'(β) = (1 − x/3)², both capped at x = 3 (μN and 0 beyond).
+#[inline]
+fn saturated_resultant(beta: f64, friction_limit: f64) -> (f64, f64) {
+    let x = beta / friction_limit;
+    if x <= 3.0 {
+        let t = 1.0 - x / 3.0;
+        (friction_limit * (x - x * x / 3.0 + x * x * x / 27.0), t * t)
+    } else {
+        (friction_limit, 0.0)
     }
 }
 
@@ -195,14 +203,7 @@ pub fn shen_hedrick_elkins_with_rate(
     if beta == 0.0 || friction_limit <= 0.0 {
         return (CreepForce::default(), CreepForce::default());
     }
-    let x = beta / friction_limit;
-    // φ(β) = μN·(x − x²/3 + x³/27), φ'(β) = (1 − x/3)², both capped at x = 3.
-    let (saturated, slope) = if x <= 3.0 {
-        let t = 1.0 - x / 3.0;
-        (friction_limit * (x - x * x / 3.0 + x * x * x / 27.0), t * t)
-    } else {
-        (friction_limit, 0.0)
-    };
+    let (saturated, slope) = saturated_resultant(beta, friction_limit);
     let scale = saturated / beta;
     let beta_rate =
         (linear.longitudinal * rate.longitudinal + linear.lateral * rate.lateral) / beta;
