@@ -107,8 +107,9 @@ fn issue_4_cruise_at_low_speed_matches_the_rigid_track() {
 /// motion reaches the contact (crate::vehicle::focus, `apply_track`): extrapolated a further
 /// half step to the step's middle, the heads' fast roll rang against the wheel at the flange
 /// root, and at 7.63 s one wheel's load swung between 4 and 218 kN within 10 ms (ΔP/P̄ 0.97);
-/// the same run at half the step does not ring (ΔP/P̄ 0.24, Q/P 0.145, against 0.25 and 0.144
-/// here).
+/// the same run at half the step does not ring (then ΔP/P̄ 0.24, Q/P 0.145, against 0.25 and
+/// 0.144 at the full step; with the heads' lateral velocity in the creepages since, 0.216 and
+/// 0.144).
 #[test]
 fn issue_4_the_locomotive_over_class_6_track_on_the_elastic_rails_does_not_ring() {
     let mut m = default_with_focus(&[107]);
@@ -160,4 +161,43 @@ fn the_irregularity_scale_reaches_the_contacts() {
     let (half, full) = (run(true, 0.5), run(true, 1.0));
     assert_ne!(half, perfect);
     assert_ne!(half, full);
+}
+
+/// The rails' lateral velocity in the creepages converges in the lateral track's step H
+/// (src/track/window.rs, "Creep damping"): the middle locomotive alone over the class-6
+/// irregularities on the elastic track for 5 s, with the lateral system at 4 × the vehicles'
+/// step (the default) and at their step, gives the same largest Q/P within 0.005 and ΔP/P̄
+/// within 0.01 (measured: 0.104 / 0.102 and 0.143 / 0.142; over 10 s 0.216, 0.227, 0.233 at
+/// H = 4, 2, 1 × 10⁻⁴ s).
+#[test]
+fn the_rails_lateral_velocity_in_the_creepages_converges_in_the_lateral_step() {
+    let run = |ratio: usize| {
+        let mut m = if ratio == 4 {
+            default_with_focus(&[107])
+        } else {
+            default_with_focus_edited(&[107], "track/ballasted_75kg.toml", |t| {
+                t.replace(
+                    "lateral_step_ratio = 4 ",
+                    &format!("lateral_step_ratio = {ratio} "),
+                )
+            })
+        };
+        m.set_track_elastic(true);
+        m.parameters_mut().irregularity_enabled = true;
+        m.initialize(0.0);
+        for k in 0..50 {
+            m.do_step(k as f64 * 0.1, 0.1).expect("step succeeds");
+        }
+        let d = &m.data().focus;
+        (d.max_qp, d.max_dpp)
+    };
+    let (qp, dpp) = run(4);
+    let (qp_1, dpp_1) = run(1);
+    println!("Q/P {qp:.4} / {qp_1:.4}, ΔP/P̄ {dpp:.4} / {dpp_1:.4} at H = 4 / 1 × 10⁻⁴ s");
+    assert!(qp > 0.05, "the irregularities load the wheels: Q/P {qp:.3}");
+    assert!((qp - qp_1).abs() < 0.005, "Q/P {qp:.4} against {qp_1:.4}");
+    assert!(
+        (dpp - dpp_1).abs() < 0.01,
+        "ΔP/P̄ {dpp:.4} against {dpp_1:.4}"
+    );
 }

@@ -374,3 +374,55 @@ fn the_element_compliance_makes_one_element_per_bay_exact_in_statics() {
         assert!(one.abs() < 5e-4);
     }
 }
+
+/// The creep damper a wheel holds against the rail head's lateral motion (window.rs, "Creep
+/// damping"), taken implicitly in the lateral step: a lateral head force F₀ applied through a
+/// damper c to a fixed wheel, the load computed with the head velocity the wheel last saw
+/// (F₀ − c u_seen, as a wheel's creep force is), moves the head as the first-order lag
+/// c ẏ + k y = F₀ of the rail's static lateral head stiffness k: y = y_s (1 − e^(−t/τ)),
+/// τ = c/k. Here c = 2×10⁶ N s/m (f₂₂/V at ≈ 8 m/s), c H / m ≈ 50 for the head’s ≈ 17 kg at
+/// the lateral step H = 4×10⁻⁴ s: explicit, the loop diverges in a few steps. Tolerance 2 % of
+/// y_s at t = τ, 1 % at 4τ: the rail's inertia and its pads' damping lag the quasi-static
+/// solution by a few milliseconds against τ ≈ 130 ms (k ≈ 16 MN/m).
+#[test]
+fn a_creep_damper_on_the_rail_head_lags_its_deflection_by_c_over_k() {
+    let p = params();
+    let mut w = window(&p, 40, p.moving_window.elements_per_bay);
+    let x = centre(&w) + 0.17;
+    let head = |lateral, lateral_damping, lateral_rate| RailLoad {
+        x,
+        rail: 1,
+        lateral,
+        lateral_damping,
+        lateral_rate,
+        ..Default::default()
+    };
+    w.set_static(&[head(LATERAL_FORCE, 0.0, 0.0)]);
+    let settled = w.rail_point(1, x).lateral;
+    let k = LATERAL_FORCE / settled;
+    let c = 2.0e6;
+    let tau = c / k;
+    let mut w = window(&p, 40, p.moving_window.elements_per_bay);
+    let steps = (4.0 * tau / STEP).round() as usize;
+    let mut worst = [0.0f64; 2];
+    for s in 1..=steps {
+        let seen = w.rail_point(1, x).lateral_rate;
+        w.step(&[head(LATERAL_FORCE - c * seen, c, seen)]);
+        let t = s as f64 * STEP;
+        let y = w.rail_point(1, x).lateral;
+        assert!(y.is_finite(), "diverged at {t} s");
+        let lag = settled * (1.0 - (-t / tau).exp());
+        let error = (y - lag).abs() / settled;
+        let k = usize::from(t > tau);
+        worst[k] = worst[k].max(error);
+    }
+    println!(
+        "k {:.1} MN/m, τ {:.1} ms: largest departure from the lag {:.2} % up to τ, {:.2} % after",
+        k * 1e-6,
+        tau * 1e3,
+        100.0 * worst[0],
+        100.0 * worst[1]
+    );
+    assert!(worst[0] < 0.02, "{worst:?}");
+    assert!(worst[1] < 0.01, "{worst:?}");
+}

@@ -89,6 +89,7 @@ fn rigid_rails_reproduce_the_rigid_element_and_the_step_is_checked() {
         velocity: [0.0; 2],
         compliance: [0.0; 2],
         gauge_widening: 0.0,
+        lateral_velocity: [0.0; 2],
     };
     let a = ws.contact().contact_state(&pose, &rates).unwrap();
     let b = ws
@@ -100,6 +101,57 @@ fn rigid_rails_reproduce_the_rigid_element_and_the_step_is_checked() {
     assert_eq!(a.wheels[RIGHT], b.wheels[RIGHT]);
     let too_big = std::panic::catch_unwind(|| WheelsetOnTrack::new(c80_lm(), &track(), 18.0, 1e-4));
     assert!(too_big.is_err());
+}
+
+/// A rail head moving outward at u under a wheel: the wheel's slip relative to it drops by
+/// u·cos δ along the contact's lateral tangent (the other wheel's contact unchanged), and the
+/// wheel's lateral force on the rail, Q, by `rail_lateral_damping`·u, the tangent of the
+/// saturated creep law f₂₂ cos²δ / V · ∂F_y/∂L_y: to 0.1 % over u = 0.1 mm/s (a centred
+/// wheelset at 15 m/s, whose spin creepage already saturates the law by a few per cent).
+#[test]
+fn the_rail_heads_lateral_velocity_enters_the_slip_as_a_creep_damper() {
+    let ws = c80_lm();
+    let pose = ws.rest_state(0.0).unwrap().pose;
+    let rates = WheelsetRates {
+        speed: 15.0,
+        ..Default::default()
+    };
+    let u = 1e-4;
+    let moving = |i: usize| {
+        let mut rails = RailMotion::default();
+        rails.lateral_velocity[i] = u;
+        rails
+    };
+    let still = ws.contact().contact_state(&pose, &rates).unwrap();
+    for i in [LEFT, RIGHT] {
+        let state = ws
+            .contact()
+            .contact_state_on_rails(&pose, &rates, &moving(i))
+            .unwrap();
+        let w = &still.wheels[i];
+        let change = state.wheels[i].slip[1] - w.slip[1];
+        assert!(
+            (change + SIDE_SIGN[i] * u * w.tangent[1]).abs() < 1e-15,
+            "{change}"
+        );
+        assert_eq!(state.wheels[1 - i], still.wheels[1 - i]);
+    }
+    let torque = 0.0;
+    let at = |rails: &RailMotion| {
+        ws.contact()
+            .evaluate_on_rails(&pose, &rates, rails, torque)
+            .unwrap()
+    };
+    let base = at(&RailMotion::default());
+    for i in [LEFT, RIGHT] {
+        let w = &base.wheels[i];
+        let slope = (at(&moving(i)).wheels[i].lateral - w.lateral) / u;
+        println!(
+            "wheel {i}: dQ/du {slope:.4e}, damping {:.4e} N s/m",
+            w.rail_lateral_damping
+        );
+        assert!((slope / -w.rail_lateral_damping - 1.0).abs() < 1e-3);
+    }
 }
 
 /// Dropped onto undeflected elastic track (rigid-track rest state, rails at rest) at standstill,

@@ -270,6 +270,26 @@ impl LinearStructure {
         }
     }
 
+    /// Adds to the last step its response to a further load `df` held through it, as if the
+    /// step had been taken under f + df (the step is linear in its load). `df` is used as
+    /// work space and left holding the acceleration increment.
+    pub fn add_step_load(&mut self, df: &mut [f64]) {
+        self.factor.solve(df);
+        let h = self.h;
+        let (bh2, gh) = (BETA * h * h, GAMMA * h);
+        for (((u, v), a), &da) in self
+            .u
+            .iter_mut()
+            .zip(self.v.iter_mut())
+            .zip(self.a.iter_mut())
+            .zip(df.iter())
+        {
+            *u += bh2 * da;
+            *v += gh * da;
+            *a += da;
+        }
+    }
+
     /// [`step`](Self::step) of two structures with the same matrices (the two rails of a
     /// track) in one pass over the matrices: `self` under `f`, `twin` under `g`. The results
     /// equal two separate steps; the pass reads the matrices and the factor once.
@@ -500,8 +520,9 @@ mod tests {
         assert!(last > 0.8 * e0 && last < e0, "{last} of {e0}");
     }
 
-    #[test]
-    fn a_twin_step_equals_two_steps() {
+    /// Seven damped masses on springs to ground, each braced to the next but one, for steps
+    /// of 0.01 s.
+    fn braced_chain() -> LinearStructure {
         let mut b = StructureBuilder::new(7);
         for i in 0..7 {
             b.add_mass(i, 1.0 + i as f64);
@@ -510,7 +531,12 @@ mod tests {
                 b.add_spring(&[(i, 1.0), (i + 2, -1.0)], 4.0, 0.1);
             }
         }
-        let s = b.build(0.01);
+        b.build(0.01)
+    }
+
+    #[test]
+    fn a_twin_step_equals_two_steps() {
+        let s = braced_chain();
         let (mut a, mut twin) = (s.clone(), s.clone());
         let (mut a2, mut twin2) = (s.clone(), s);
         let f: Vec<f64> = (0..7).map(|i| (i as f64).sin()).collect();
@@ -523,6 +549,27 @@ mod tests {
         for i in 0..7 {
             assert!((a.displacement()[i] - a2.displacement()[i]).abs() < 1e-14);
             assert!((twin.velocity()[i] - twin2.velocity()[i]).abs() < 1e-14);
+        }
+    }
+
+    /// A step under f followed by `add_step_load(df)` is the step under f + df: the creep
+    /// damping's correction (crate::track::window) relies on it.
+    #[test]
+    fn a_load_added_to_a_step_equals_the_step_under_the_sum() {
+        let s = braced_chain();
+        let (mut split, mut whole) = (s.clone(), s);
+        let f: Vec<f64> = (0..7).map(|i| (i as f64).sin()).collect();
+        let df: Vec<f64> = (0..7).map(|i| 0.3 * (i as f64).cos()).collect();
+        let sum: Vec<f64> = f.iter().zip(&df).map(|(a, b)| a + b).collect();
+        for _ in 0..50 {
+            split.step(&f);
+            split.add_step_load(&mut df.clone());
+            whole.step(&sum);
+        }
+        for i in 0..7 {
+            assert!((split.displacement()[i] - whole.displacement()[i]).abs() < 1e-13);
+            assert!((split.velocity()[i] - whole.velocity()[i]).abs() < 1e-13);
+            assert!((split.acceleration()[i] - whole.acceleration()[i]).abs() < 1e-12);
         }
     }
 

@@ -42,11 +42,28 @@
 //! (six rail dofs per node against two per rail vertically), steps at a multiple of that step
 //! (`lateral_step_ratio` of the track table, 4 by default) under the mean of the loads in
 //! between, its displacements extrapolated with its velocities meanwhile. Why that is safe:
-//! the lateral coupling to the wheels is one-way in its rates (the creepages do not see the
-//! rails' lateral velocity, crate::vehicle::focus), and the lateral track's own modes that
-//! braking excites are below 100 Hz (ωh ≤ 0.25 at 4×10⁻⁴ s, a period error (ωh)²/12 ≤ 0.5 %).
+//! the lateral track's own modes that braking excites are below 100 Hz (ωh ≤ 0.25 at
+//! 4×10⁻⁴ s, a period error (ωh)²/12 ≤ 0.5 %), and the one stiff coupling to the wheels, the
+//! creep damper, is implicit in the lateral step (next section).
+//!
+//! # Creep damping
+//!
+//! The heads' lateral velocity enters the wheels' creepages, so each wheel's lateral force
+//! holds a damper c = f₂₂ cos²δ / V (saturation included) between wheel and head: 10⁶ N s/m
+//! at 10 m/s against a head whose effective mass within a step is ≈ 10 kg. Explicit, that loop
+//! has a gain c H / m ≈ 40 and diverges; so each load carries its c and the head velocity its
+//! force was computed with (u_seen, the head's velocity at the last lateral step), and the
+//! lateral step applies Q + c (u_seen − u_new), u_new the head's velocity at the step's end:
+//! the damper implicit on the light side, explicit on the heavy wheelset's (c h / m_wheelset
+//! ≈ 0.1). With the head mobility m = γ H φᵀ S⁻¹ φ (φ the head's shape at the load,
+//! tabulated over a bay), u_new = u_free + m λ for a correction λ at the load alone, so
+//! λ = c (u_seen − u_free) / (1 + c m); the corrections of all loads are then added to the step
+//! by superposition (one more solve). Between wheels the mobility's cross terms are
+//! neglected in λ (a head's response 1.8 m away, the next wheelset, is < 10⁻³ of its own at
+//! this step; the final solve takes them): the coupling stays stable however large c is, and
+//! becomes the exact implicit damper for one load.
 
-use super::structure::{LinearStructure, StructureBuilder};
+use super::structure::{LinearStructure, StructureBuilder, BETA, GAMMA};
 use super::TrackParams;
 
 /// A wheel's force on one rail: downward vertical force, lateral force at the head (+y right,
@@ -65,6 +82,13 @@ pub struct RailLoad {
     /// Further roll moment on the rail about +x [N m] (e.g. a vertical force's offset from
     /// the rail's centre line).
     pub moment: f64,
+    /// The load's creep damper against the head's lateral motion: −d`lateral`/d(head lateral
+    /// velocity) [N s/m], ≥ 0; zero for a load that does not depend on it.
+    pub lateral_damping: f64,
+    /// The head lateral velocity (+y right) `lateral` was computed with [m/s]. With a
+    /// damping, the lateral step applies the load as `lateral` + damping × (this − the head's
+    /// new velocity), implicitly (module documentation, "Creep damping").
+    pub lateral_rate: f64,
 }
 
 /// Rail motion at one point: vertical displacement (down) and head lateral displacement
@@ -151,7 +175,16 @@ pub struct TrackWindow {
     lateral_pending: usize,
     /// Sum of the lateral loads of those steps (state).
     lateral_sum: Vec<f64>,
+    /// The head's lateral velocity response to a unit lateral head force held through one
+    /// lateral step, γ H φᵀ S⁻¹ φ [m/(N s)], per rail at [`MOBILITY_SAMPLES`] equally spaced
+    /// positions in a bay (from one inside the window: the window is periodic by bays).
+    lateral_mobility: [Vec<f64>; 2],
+    /// Work vector of the lateral system's creep-damping correction.
+    lateral_correction: Vec<f64>,
 }
+
+/// Positions per sleeper bay at which the lateral head mobility is tabulated (linear between).
+const MOBILITY_SAMPLES: usize = 24;
 
 /// Hermite cubic shape functions on an element of length l at ξ ∈ [0, 1]: [N₁, N₂, N₃, N₄] for
 /// [u₁, u₁′, u₂, u₂′], and their derivatives d/dx.
@@ -238,7 +271,7 @@ impl TrackWindow {
             vertical.build(step),
             lateral.build(step * lateral_ratio as f64),
         );
-        TrackWindow {
+        let mut window = TrackWindow {
             params: params.clone(),
             bays,
             elements_per_bay,
@@ -252,9 +285,57 @@ impl TrackWindow {
             lateral_ratio,
             lateral_pending: 0,
             lateral_sum: vec![0.0; lateral.dofs()],
+            lateral_mobility: [Vec::new(), Vec::new()],
+            lateral_correction: vec![0.0; lateral.dofs()],
             vertical: [vertical.clone(), vertical],
             lateral,
-        }
+        };
+        window.lateral_mobility = [0, 1].map(|rail| window.tabulate_lateral_mobility(rail));
+        window
+    }
+
+    /// The head mobility γ H φᵀ S⁻¹ φ over one bay in the window's middle (allocates).
+    fn tabulate_lateral_mobility(&self, rail: usize) -> Vec<f64> {
+        let a = self.params.sleeper.spacing;
+        let middle = self.origin + (self.bays / 2) as f64 * a;
+        let h = self.lateral.step_size();
+        (0..MOBILITY_SAMPLES)
+            .map(|k| {
+                let x = middle + a * k as f64 / MOBILITY_SAMPLES as f64;
+                let (g, xi) = self.locate(x).expect("the window's middle bay");
+                let shape = self.lateral_head_shape(rail, g, xi);
+                self.lateral.step_compliance(&shape) * GAMMA / (BETA * h)
+            })
+            .collect()
+    }
+
+    /// The lateral head mobility at ground position x on `rail` [m/(N s)].
+    fn lateral_mobility_at(&self, rail: usize, x: f64) -> f64 {
+        let a = self.params.sleeper.spacing;
+        let table = &self.lateral_mobility[rail];
+        let u = ((x - self.origin) / a).rem_euclid(1.0) * MOBILITY_SAMPLES as f64;
+        let i = (u.floor() as usize).min(MOBILITY_SAMPLES - 1);
+        let t = u - i as f64;
+        (1.0 - t) * table[i] + t * table[(i + 1) % MOBILITY_SAMPLES]
+    }
+
+    /// The lateral dofs and weights of a rail head's lateral motion at ξ in element g: the
+    /// Hermite shape on the shear centre's v and v′, and the head height h times the linear
+    /// shape on the roll. The same combination is the work-equivalent load of a unit lateral
+    /// force at the head.
+    fn lateral_head_shape(&self, rail: usize, g: usize, xi: f64) -> [(usize, f64); 6] {
+        let n = hermite(xi, self.element_length);
+        let ll = self.lateral_layout;
+        let (l1, l2) = (ll.node(g) + 3 * rail, ll.node(g + 1) + 3 * rail);
+        let h = self.params.lateral.head_height;
+        [
+            (l1, n[0]),
+            (l1 + 1, n[1]),
+            (l2, n[2]),
+            (l2 + 1, n[3]),
+            (l1 + 2, h * (1.0 - xi)),
+            (l2 + 2, h * xi),
+        ]
     }
 
     fn vertical_structure(
@@ -531,7 +612,39 @@ impl TrackWindow {
                 *sum = 0.0;
             }
             self.lateral.step(&self.lateral_load);
+            self.apply_creep_damping(loads);
             self.lateral_pending = 0;
+        }
+    }
+
+    /// The creep dampers of the loads, implicit in the lateral step just taken (module
+    /// documentation, "Creep damping"): each load's correction λ = c (u_seen − u_free) /
+    /// (1 + c m), u_free the head's velocity after the step under the loads as given, m its
+    /// mobility; then the step's response to the corrections, added by superposition (the
+    /// Newmark step is linear in its load).
+    fn apply_creep_damping(&mut self, loads: &[RailLoad]) {
+        self.lateral_correction.iter_mut().for_each(|x| *x = 0.0);
+        let mut any = false;
+        for load in loads {
+            if load.lateral_damping <= 0.0 {
+                continue;
+            }
+            let Some((g, xi)) = self.locate(load.x) else {
+                continue;
+            };
+            let shape = self.lateral_head_shape(load.rail, g, xi);
+            let velocity = self.lateral.velocity();
+            let free: f64 = shape.iter().map(|&(d, w)| w * velocity[d]).sum();
+            let c = load.lateral_damping;
+            let mobility = self.lateral_mobility_at(load.rail, load.x);
+            let lambda = c * (load.lateral_rate - free) / (1.0 + c * mobility);
+            for (d, w) in shape {
+                self.lateral_correction[d] += w * lambda;
+            }
+            any = true;
+        }
+        if any {
+            self.lateral.add_step_load(&mut self.lateral_correction);
         }
     }
 
@@ -636,5 +749,47 @@ impl TrackWindow {
     /// First dof of rail node g in the vertical system (w, then w′).
     pub fn vertical_node(&self, g: usize) -> usize {
         self.vertical_layout.node(g)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn window() -> TrackWindow {
+        let path = crate::config::default_resource_dir().join("track/ballasted_75kg.toml");
+        let p = TrackParams::load(&path).expect("track table");
+        TrackWindow::new(&p, 40, p.moving_window.elements_per_bay, 0.0, 1e-4)
+    }
+
+    /// φⱼᵀ S⁻¹ φₖ of two head shapes, from the compliances of their sum and of each.
+    fn cross_mobility(w: &TrackWindow, a: (usize, f64), b: (usize, f64)) -> f64 {
+        let shape = |(rail, x): (usize, f64)| {
+            let (g, xi) = w.locate(x).expect("inside");
+            w.lateral_head_shape(rail, g, xi)
+        };
+        let (sa, sb) = (shape(a), shape(b));
+        let both: Vec<_> = sa.iter().chain(&sb).copied().collect();
+        let c = |s: &[(usize, f64)]| w.lateral.step_compliance(s);
+        0.5 * (c(&both) - c(&sa) - c(&sb))
+    }
+
+    /// The creep-damping correction neglects the heads' cross mobility between loads
+    /// (module documentation): against a head's own mobility, the response of the other
+    /// rail's head under the same wheelset and of the same rail's head under the next
+    /// wheelset, 1.8 m on (the shortest wheelbase), are small.
+    #[test]
+    fn the_heads_cross_mobility_between_wheels_is_small() {
+        let w = window();
+        let x = 20.0 * w.params.sleeper.spacing + 0.17;
+        let own = cross_mobility(&w, (0, x), (0, x));
+        let other_rail = cross_mobility(&w, (0, x), (1, x)) / own;
+        let next_wheelset = cross_mobility(&w, (0, x), (0, x + 1.8)) / own;
+        println!(
+            "own {own:.3e} m/N; other rail {other_rail:.2e}, next wheelset {next_wheelset:.2e}"
+        );
+        assert!(own > 0.0);
+        assert!(other_rail.abs() < 1e-3, "{other_rail}");
+        assert!(next_wheelset.abs() < 1e-3, "{next_wheelset}");
     }
 }

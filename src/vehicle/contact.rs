@@ -894,6 +894,10 @@ pub struct WheelForces {
     pub lateral: f64,
     /// Contact angle [rad].
     pub angle: f64,
+    /// −dQ/du: how much Q drops per unit outward velocity u of the rail head under the wheel,
+    /// with the creep's saturation held [N s/m]. On elastic track the rail's lateral step takes
+    /// this creep damper implicitly (crate::track::window).
+    pub rail_lateral_damping: f64,
 }
 
 impl WheelForces {
@@ -1061,7 +1065,15 @@ impl WheelRailContact {
     }
 
     /// Creepages and saturated creep force of one wheel at spin `spin`.
-    fn creep(&self, w: &WheelContact, rolling_speed: f64, spin: f64) -> (Creepage, CreepForce) {
+    /// The wheel's creepages and saturated creep force, and the lateral creep coefficient
+    /// f₂₂ = G a b C₂₂ times the saturation's slope along the lateral linear force [N]: the
+    /// derivative of the saturated lateral force with respect to the lateral creepage.
+    fn creep(
+        &self,
+        w: &WheelContact,
+        rolling_speed: f64,
+        spin: f64,
+    ) -> (Creepage, CreepForce, f64) {
         let at = |k: usize| (w.slip[k] + spin * w.slip_per_spin[k]) / rolling_speed;
         let creepage = Creepage {
             longitudinal: at(0),
@@ -1069,18 +1081,25 @@ impl WheelRailContact {
             spin: at(2),
         };
         if w.normal_force <= 0.0 {
-            return (creepage, CreepForce::default());
+            return (creepage, CreepForce::default(), 0.0);
         }
         let [a, b] = w.semi_axes;
-        let linear = kalker_linear(
-            self.params.material.shear_modulus,
-            a,
-            b,
-            &w.geometry.patch.coefficients(),
-            &creepage,
-        );
-        let force = shen_hedrick_elkins(linear, self.params.friction * w.normal_force);
-        (creepage, force)
+        let coefficients = w.geometry.patch.coefficients();
+        let g = self.params.material.shear_modulus;
+        let linear = kalker_linear(g, a, b, &coefficients, &creepage);
+        let lateral = CreepForce {
+            longitudinal: 0.0,
+            lateral: 1.0,
+        };
+        let limit = self.params.friction * w.normal_force;
+        let (force, slope) = shen_hedrick_elkins_with_rate(linear, lateral, limit);
+        // At zero creep force the law's slope is one (and with_rate has no direction).
+        let slope = if linear.longitudinal == 0.0 && linear.lateral == 0.0 {
+            1.0
+        } else {
+            slope.lateral
+        };
+        (creepage, force, g * a * b * coefficients.c22 * slope)
     }
 
     /// Kalker's linear force of each wheel is linear in its creepages, which are affine in the
@@ -1285,7 +1304,7 @@ impl WheelRailContact {
         };
         for (i, w) in state.wheels.iter().enumerate() {
             let s = SIDE_SIGN[i];
-            let (creepage, creep) = self.creep(w, state.rolling_speed, spin);
+            let (creepage, creep, f22) = self.creep(w, state.rolling_speed, spin);
             let n = w.normal_force;
             let force = [
                 creep.longitudinal,
@@ -1307,6 +1326,10 @@ impl WheelRailContact {
                 vertical: force[2],
                 lateral: -s * force[1],
                 angle: w.geometry.angle,
+                // A rail head moving outward at u makes the wheel slip inward by u cos δ
+                // along the tangent, whose creep force's lateral part cos δ pulls the head
+                // back: dQ/du = −f₂₂ cos²δ / V.
+                rail_lateral_damping: f22 * w.tangent[1] * w.tangent[1] / state.rolling_speed,
             };
         }
         out
@@ -1648,6 +1671,9 @@ pub struct RailMotion {
     /// How much wider than nominal the gauge is under the wheelset [m] (the gauge irregularity
     /// and the rails' lateral deflection; negative when narrower).
     pub gauge_widening: f64,
+    /// Lateral velocity of each rail head under its wheel, outward (towards the field side)
+    /// positive [m/s]: it enters the wheel's lateral slip.
+    pub lateral_velocity: [f64; 2],
 }
 
 impl WheelRailContact {
@@ -1657,6 +1683,7 @@ impl WheelRailContact {
     /// normal n = (0, −s sin δ, cos δ) drops by w·cos δ, and the slip velocity of the wheel
     /// relative to the rail gains (0, 0, ẇ), whose component along the lateral tangent
     /// t = (0, cos δ, s sin δ) is ẇ·s·sin δ (the longitudinal slip and the spin are unchanged).
+    /// A rail head moving outward at u (vehicle velocity (0, s u, 0)) takes s u cos δ from it.
     /// The normal force and the patch size follow the new approach. With `RailMotion::default()`
     /// this is exactly `contact_state`.
     pub fn contact_state_on_rails(
@@ -1668,7 +1695,8 @@ impl WheelRailContact {
         let mut state = self.contact_state_in_gauge(pose, rates, rails.gauge_widening)?;
         for (i, w) in state.wheels.iter_mut().enumerate() {
             let (drop, drop_rate) = (rails.displacement[i], rails.velocity[i]);
-            let compliance = rails.compliance[i];
+            let (compliance, outward) = (rails.compliance[i], rails.lateral_velocity[i]);
+            w.slip[1] -= SIDE_SIGN[i] * outward * w.tangent[1];
             if drop == 0.0 && drop_rate == 0.0 && compliance == 0.0 {
                 continue;
             }

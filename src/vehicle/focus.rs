@@ -32,18 +32,16 @@
 //! ω h ≈ 1.3. Lagged, it diverged within 0.2 s (even at standstill) with the trapezoidal
 //! rule; the series compliance makes the wheel see the rail's immediate give, and Newmark's
 //! γ = 0.6 damps what the staggering feeds back at ω h ≈ 1 (tests/focused_elastic.rs,
-//! named after the issue). Left out on purpose: the rails' lateral velocity in the
-//! creepages, where it is the creep damper f₂₂/V against that small mass (loop gain
-//! f₂₂ h/(V m) ≈ 4 at 10 m/s: it put 3.4 % of noise on the wheel loads of a smooth cruise).
-//! Solved implicitly at the contact (the creep damper in series with the head's velocity
-//! compliance within the lateral system's step H, as the Hertz spring with the vertical rail;
-//! the free velocity less the response to the load the lateral system last stepped under),
-//! the smooth 10 m/s cruise's largest wheel-load difference from the rigid track was 1.2 % at
-//! H = 0.5×10⁻⁴ s, 1.3 % at 10⁻⁴ s, 6–11 % at 2×10⁻⁴ s and 0.32 % (as without it) at
-//! 4×10⁻⁴ s: not convergent in H. The head's light, fast lateral modes under a damper of
-//! 10⁶ N s/m need that damper inside the lateral system's implicit matrix (a rank-one update per
-//! wheel, refreshed as the wheels move), not in series at the contact (tried in session 5, not
-//! kept).
+//! named after the issue). The rails' lateral velocity enters the creepages, at the lateral
+//! system's last step; the creep damper f₂₂ cos²δ / V it makes between wheel and head (loop
+//! gain f₂₂ H/(V m) ≈ 40 against the head's ≈ 17 kg within the lateral step H) is taken
+//! implicitly by the window's lateral step, explicitly by the heavy wheelset
+//! (crate::track::window, "Creep damping"; tried and not kept in session 5: explicit, 3.4 %
+//! of noise on the wheel loads of a smooth 10 m/s cruise; implicit at the contact, in series
+//! with the head's mobility, not convergent in H). The smooth cruise's largest wheel-load
+//! difference from the rigid track is 0.31 % with it (0.32 % without); the locomotive over
+//! class-6 irregularities converges in H (over 10 s, largest ΔP/P̄ 0.216, 0.227, 0.233 at
+//! H = 4, 2, 1 × 10⁻⁴ s; Q/P 0.144, 0.147, 0.148; without the heads' velocity 0.254 and 0.144).
 //! The centre line follows the mean of the two heads and the gauge their spread, through the
 //! contact tables' gauge grid (`[focus.rails] gauge_widenings`).
 //!
@@ -70,6 +68,10 @@ use crate::track::{
     IrregularityParams, RailLoad, RailPoint, TrackIrregularity, TrackParams, TrackWindow,
 };
 use crate::wheel_rail::Result as ContactResult;
+
+/// The outward direction of each rail ([`LEFT`](super::contact::LEFT),
+/// [`RIGHT`](super::contact::RIGHT)) along the track frame's y (+y right).
+const OUTWARD: [f64; 2] = [-1.0, 1.0];
 
 /// The `[focus]` table of a formation file.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -722,8 +724,7 @@ impl FocusGroup {
             // series, so the deflection is exact at any position between the nodes. The
             // vertical rail velocity enters the lateral slip on the contact angle; the centre
             // line follows the mean lateral motion of the two heads (track frame +y right =
-            // vehicle −y), but not its rate, which in the creepages would be the creep damper
-            // f₂₂/V against a rail of ≈ 10 kg effective mass at this step (module docs).
+            // vehicle −y), and each head's lateral velocity enters its wheel's creepages.
             let (c, local) = (track.compliance_at(x), track.window.element_compliance(x));
             for (i, p) in points.iter().enumerate() {
                 let last = track.loads[2 * w + i].vertical;
@@ -746,6 +747,12 @@ impl FocusGroup {
             // widens the gauge the contact sees.
             let spread = |f: fn(&RailPoint) -> f64| f(&points[1]) - f(&points[0]);
             rails.gauge_widening += spread(|p| p.lateral);
+            // The heads' lateral velocity, at the lateral system's last step, enters the
+            // creepages; the window's lateral step takes the creep damper this makes against
+            // the light head implicitly (crate::track::window, "Creep damping").
+            for (i, p) in points.iter().enumerate() {
+                rails.lateral_velocity[i] += OUTWARD[i] * p.lateral_rate;
+            }
         }
         self.track = Some(track);
     }
@@ -756,11 +763,15 @@ impl FocusGroup {
     fn load_track(&mut self) {
         let track = self.track.as_mut().expect("load_track needs the track");
         for (w, l) in self.system.rail_loads().iter().enumerate() {
-            let [p_left, q_left, p_right, q_right] = *l;
-            track.loads[2 * w].vertical = p_left;
-            track.loads[2 * w].lateral = -q_left;
-            track.loads[2 * w + 1].vertical = p_right;
-            track.loads[2 * w + 1].lateral = q_right;
+            for (i, outward) in OUTWARD.into_iter().enumerate() {
+                let load = &mut track.loads[2 * w + i];
+                load.vertical = l.vertical[i];
+                load.lateral = outward * l.lateral[i];
+                // The creep damper the wheel's force holds against the head's lateral motion,
+                // about the head velocity the wheel saw: the window takes it implicitly.
+                load.lateral_damping = l.lateral_damping[i];
+                load.lateral_rate = track.points[w][i].lateral_rate;
+            }
         }
         track.window.step(&track.loads);
     }
@@ -800,6 +811,11 @@ impl FocusGroup {
             rails.displacement = [-value(1), -value(3)];
             rails.velocity = [-rate(1), -rate(3)];
             rails.gauge_widening = value(0) - value(2);
+            // The rails' lateral velocity in the creepages is their material velocity: a
+            // rigid rail laid off line does not move (the wheel's slip on it is ẏ/V − ψ; the
+            // centre line's rate and heading, which the wheelset is measured against, cancel
+            // in it), so the gauge irregularity changes the contact geometry only.
+            rails.lateral_velocity = [0.0; 2];
             let rate = 0.5 * (rate(0) + rate(2));
             self.system.track_shift[w] = CentreLine {
                 offset: 0.5 * (value(0) + value(2)),
@@ -953,6 +969,7 @@ impl GroupTrack {
                     track.points[w][i].vertical += local * load;
                 }
                 rails.velocity = [0.0; 2];
+                rails.lateral_velocity = [0.0; 2];
                 rails.gauge_widening = points[1].lateral - points[0].lateral;
             }
             let guess = group.system.state().clone();

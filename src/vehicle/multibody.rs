@@ -280,6 +280,29 @@ pub struct CentreLine {
     pub heading: f64,
 }
 
+/// A wheelset's forces on its rails, step means: per wheel [`LEFT`](super::contact::LEFT),
+/// [`RIGHT`](super::contact::RIGHT), in the outputs' signs.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RailLoads {
+    /// P, downward [N].
+    pub vertical: [f64; 2],
+    /// Q, outward [N].
+    pub lateral: [f64; 2],
+    /// −dQ/du, u the rail head's outward velocity ([`super::contact::WheelForces::rail_lateral_damping`])
+    /// [N s/m].
+    pub lateral_damping: [f64; 2],
+}
+
+impl RailLoads {
+    fn add_stage(&mut self, weight: f64, forces: &WheelsetForces) {
+        for (i, w) in forces.wheels.iter().enumerate() {
+            self.vertical[i] += weight * w.vertical;
+            self.lateral[i] += weight * w.lateral;
+            self.lateral_damping[i] += weight * w.rail_lateral_damping;
+        }
+    }
+}
+
 /// Inputs held through a step.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct FrameInputs {
@@ -338,9 +361,8 @@ pub struct Multibody {
     /// Accelerations of every body at the last evaluation of the outputs (relative to the frame;
     /// gravity balanced at rest, so a body at rest reads zero).
     accelerations: Vec<Coords>,
-    /// Step means (RK4 weights) of each wheelset's forces on the rails over the last step:
-    /// [P_left, Q_left, P_right, Q_right] in the outputs' signs (P down, Q outward) [N].
-    rail_loads: Vec<[f64; 4]>,
+    /// Step means (RK4 weights) of each wheelset's forces on the rails over the last step.
+    rail_loads: Vec<RailLoads>,
     work: Work,
     time: f64,
 }
@@ -412,7 +434,7 @@ impl Multibody {
                 force: vec![[0.0; 6]; n],
                 wheels: vec![WheelsetForces::default(); nw],
             },
-            rail_loads: vec![[0.0; 4]; nw],
+            rail_loads: vec![RailLoads::default(); nw],
             time: 0.0,
         }
     }
@@ -778,10 +800,10 @@ impl Multibody {
         Ok(())
     }
 
-    /// The step means of the wheel forces on the rails over the last [`step`](Self::step):
-    /// per wheelset [P_left, Q_left, P_right, Q_right] (P down, Q outward) [N]. With these
-    /// RK4 weights the rails receive the impulse the wheelsets received from them.
-    pub fn rail_loads(&self) -> &[[f64; 4]] {
+    /// The step means of the wheel forces on the rails over the last [`step`](Self::step),
+    /// per wheelset. With these RK4 weights the rails receive the impulse the wheelsets
+    /// received from them.
+    pub fn rail_loads(&self) -> &[RailLoads] {
         &self.rail_loads
     }
 
@@ -789,7 +811,7 @@ impl Multibody {
         const C: [f64; 4] = [0.0, 0.5, 0.5, 1.0];
         const WEIGHT: [f64; 4] = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
         for l in self.rail_loads.iter_mut() {
-            *l = [0.0; 4];
+            *l = RailLoads::default();
         }
         for (stage, c_stage) in C.iter().enumerate() {
             if stage == 0 {
@@ -807,11 +829,7 @@ impl Multibody {
             }
             self.forces(&w.stage, &mut w.force, Some(&mut w.wheels), None)?;
             for (l, f) in self.rail_loads.iter_mut().zip(&w.wheels) {
-                let [left, right] = &f.wheels;
-                let stage_loads = [left.vertical, left.lateral, right.vertical, right.lateral];
-                for (a, b) in l.iter_mut().zip(stage_loads) {
-                    *a += WEIGHT[stage] * b;
-                }
+                l.add_stage(WEIGHT[stage], f);
             }
             let k = &mut w.k[stage];
             k.q.copy_from_slice(&w.stage.v);

@@ -156,6 +156,8 @@ impl WheelsetOnTrack {
             ],
             compliance: [0.0; 2],
             gauge_widening: 0.0,
+            // The vertical track has no lateral motion.
+            lateral_velocity: [0.0; 2],
         }
     }
 

@@ -514,9 +514,7 @@ impl Wheelset {
                 rails.displacement[0] + tau * rails.velocity[0],
                 rails.displacement[1] + tau * rails.velocity[1],
             ],
-            velocity: rails.velocity,
-            compliance: rails.compliance,
-            gauge_widening: rails.gauge_widening,
+            ..*rails
         };
         let (mid, end) = (at(0.5 * h), at(h));
         let (k1, f1) = self.derivative_on_rails(&x, inputs, rails)?;

@@ -2,6 +2,7 @@
 //! brake-cylinder curves (MODEL.md §10, never part of the model) and small drivers.
 #![allow(dead_code)]
 
+use std::path::Path;
 use std::sync::Arc;
 
 use heavy_haul_train::config::{TrainConfig, VehicleKind};
@@ -193,9 +194,13 @@ pub fn model_of(groups: &[(&str, usize)]) -> Model {
 /// The default formation with only `vehicles` (1-based) as focused 3D models, running; an
 /// empty list gives the purely longitudinal train.
 pub fn default_with_focus(vehicles: &[usize]) -> Model {
+    focus_model_in(&heavy_haul_train::config::default_resource_dir(), vehicles)
+}
+
+/// [`default_with_focus`] with the resources in `dir`.
+fn focus_model_in(dir: &Path, vehicles: &[usize]) -> Model {
     use std::sync::atomic::{AtomicUsize, Ordering};
     static COUNTER: AtomicUsize = AtomicUsize::new(0);
-    let dir = heavy_haul_train::config::default_resource_dir();
     let text = std::fs::read_to_string(dir.join("formations/combined_2x10kt.toml")).unwrap();
     let list = vehicles
         .iter()
@@ -217,11 +222,50 @@ pub fn default_with_focus(vehicles: &[usize]) -> Model {
         COUNTER.fetch_add(1, Ordering::Relaxed)
     ));
     std::fs::write(&path, text).unwrap();
-    let config = TrainConfig::load(&dir, &path).expect("focus formation loads");
+    let config = TrainConfig::load(dir, &path).expect("focus formation loads");
     let _ = std::fs::remove_file(&path);
     let mut m = Model::new(Arc::new(config));
     m.parameters_mut().focus_enabled = !vehicles.is_empty();
     m
+}
+
+/// [`default_with_focus`] on a copy of the resources in which `edit` has changed the file at
+/// `file` (a path below `resources/`): e.g. the track table's lateral step ratio.
+pub fn default_with_focus_edited(
+    vehicles: &[usize],
+    file: &str,
+    edit: impl Fn(String) -> String,
+) -> Model {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    static COUNTER: AtomicUsize = AtomicUsize::new(0);
+    let source = heavy_haul_train::config::default_resource_dir();
+    let copy = std::env::temp_dir().join(format!(
+        "hht-resources-{}-{}",
+        std::process::id(),
+        COUNTER.fetch_add(1, Ordering::Relaxed)
+    ));
+    copy_tree(&source, &copy);
+    let target = copy.join(file);
+    let text = std::fs::read_to_string(&target).expect("the file to edit");
+    let edited = edit(text.clone());
+    assert!(edited != text, "the edit leaves {file} as it was");
+    std::fs::write(&target, edited).unwrap();
+    let m = focus_model_in(&copy, vehicles);
+    let _ = std::fs::remove_dir_all(&copy);
+    m
+}
+
+fn copy_tree(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for entry in std::fs::read_dir(from).unwrap() {
+        let entry = entry.unwrap();
+        let target = to.join(entry.file_name());
+        if entry.file_type().unwrap().is_dir() {
+            copy_tree(&entry.path(), &target);
+        } else {
+            std::fs::copy(entry.path(), target).unwrap();
+        }
+    }
 }
 
 /// The largest magnitude in `values`, infinite if any value is not finite (a blown-up
