@@ -4,7 +4,8 @@
 //! curves (MODEL.md §10, not measured).
 //!
 //! `cargo run --release --example focus_study -- lines [WAVE]` (the six line conditions at brake
-//! wave WAVE m/s, default 250) or `-- sweep` (level track at wave speeds 250, 100, 70, 50 m/s);
+//! wave WAVE m/s, default 250), `-- level [WAVE]` (the level line alone) or `-- sweep` (level
+//! track at wave speeds 250, 100, 70, 50 m/s);
 //! add `--elastic` for the elastic track (then also the peak rail displacements, the largest
 //! vertical rail deflection and lateral head displacement under the wheels, and the largest
 //! wheel load P of each focused vehicle).
@@ -107,6 +108,13 @@ fn main() {
             for (name, a, b) in LINE_CONDITIONS {
                 run(name, a, b, wave, 90.0, elastic);
             }
+        }
+        "level" => {
+            let wave = args
+                .get(2)
+                .map(|s| s.parse().expect("wave speed"))
+                .unwrap_or(250.0);
+            run("level", 0.0, 0.0, wave, 90.0, elastic);
         }
         _ => {
             for wave in [250.0, 100.0, 70.0, 50.0] {
