@@ -49,9 +49,9 @@
 //! # Creep damping
 //!
 //! The heads' lateral velocity enters the wheels' creepages, so each wheel's lateral force
-//! holds a damper c = f₂₂ cos²δ / V (saturation included) between wheel and head: 10⁶ N s/m
-//! at 10 m/s against a head whose effective mass within a step is ≈ 10 kg. Explicit, that loop
-//! has a gain c H / m ≈ 40 and diverges; so each load carries its c and the head velocity its
+//! holds a damper c = f₂₂ cos²δ / V (saturation included) between wheel and head: 1.6×10⁶
+//! N s/m at 10 m/s against a head whose effective mass within the lateral step H = 4×10⁻⁴ s
+//! is ≈ 17 kg. Explicit, that loop has a gain c H / m ≈ 40 and diverges; so each load carries its c and the head velocity its
 //! force was computed with (u_seen, the head's velocity at the last lateral step), and the
 //! lateral step applies Q + c (u_seen − u_new), u_new the head's velocity at the step's end:
 //! the damper implicit on the light side, explicit on the heavy wheelset's (c h / m_wheelset
