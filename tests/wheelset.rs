@@ -419,7 +419,7 @@ fn static_loads_and_flange_contact() {
     assert_eq!(l.vertical, r.vertical);
     assert!((f.total_vertical() / load - 1.0).abs() < 1e-9);
     assert_eq!(f.lateral_force(), 0.0);
-    assert!((l.derailment_coefficient() - l.angle.tan()).abs() < 1e-12);
+    assert!((l.derailment_coefficient() - l.angle().tan()).abs() < 1e-12);
     assert!((l.derailment_coefficient() - 0.046).abs() < 0.001, "{l:?}");
     assert_eq!(l.derailment_coefficient(), r.derailment_coefficient());
     assert!(l.load_reduction(load / 2.0).abs() < 1e-9);
@@ -447,12 +447,12 @@ fn static_loads_and_flange_contact() {
             l.lateral * 1e-3,
             r.lateral * 1e-3,
             r.derailment_coefficient(),
-            l.angle.to_degrees(),
+            l.angle().to_degrees(),
             f.lateral_force() * 1e-3
         );
         assert!((f.lateral_force() - force).abs() < 1e-6 * force + 0.01);
         assert!((f.total_vertical() / load - 1.0).abs() < 1e-9);
-        assert!((qp - l.angle.tan()).abs() < 1e-9);
+        assert!((qp - l.angle().tan()).abs() < 1e-9);
         assert!(qp > previous, "{qp} after {previous}");
         assert!(s.pose.y > 0.0 && r.derailment_coefficient() < 0.05);
         let acc = ws.accelerations(&inputs).unwrap();
@@ -498,7 +498,7 @@ fn creepages_stay_finite_at_standstill() {
     for (i, w) in f.wheels.iter().enumerate() {
         assert!(w.creepage.lateral.is_finite() && w.creepage.longitudinal.is_finite());
         // ẏ cos δ + (roll, lead terms, zero here) over the floor.
-        let expect = 0.01 * w.angle.cos() / floor;
+        let expect = 0.01 * w.angle().cos() / floor;
         assert!(
             (w.creepage.lateral / expect - 1.0).abs() < 1e-6,
             "wheel {i}: {w:?}"

@@ -200,6 +200,11 @@ impl PatchShape {
 pub struct WheelGeometry {
     /// Contact angle δ [rad] (positive where the rail descends towards the track centre).
     pub angle: f64,
+    /// sin δ and cos δ, from the table rows and interpolated with the rest: the contact's normal
+    /// (the contact reads them at every stage of every step, and two trigonometric calls per
+    /// wheel were 13–20 % of a focused vehicle's step; between rows of ≤ 0.02 rad the pair
+    /// differs from the functions of the interpolated angle by < 5×10⁻⁵).
+    pub sin_cos: [f64; 2],
     /// Rolling radius [m].
     pub radius: f64,
     /// Lateral position of the contact relative to the wheelset centre [m], +y left (≈ +0.75 m
@@ -216,6 +221,7 @@ impl WheelGeometry {
         let l = |u: f64, v: f64| u + t * (v - u);
         Self {
             angle: l(a.angle, b.angle),
+            sin_cos: [l(a.sin_cos[0], b.sin_cos[0]), l(a.sin_cos[1], b.sin_cos[1])],
             radius: l(a.radius, b.radius),
             arm: l(a.arm, b.arm),
             lead: l(a.lead, b.lead),
@@ -280,6 +286,10 @@ pub fn vehicle_frame_row(
     let y_v = -c.y;
     let wheel = |p: &ContactPoint, patch: PatchShape| WheelGeometry {
         angle: p.angle,
+        sin_cos: {
+            let (sin, cos) = p.angle.sin_cos();
+            [sin, cos]
+        },
         radius: p.radius,
         arm: -p.y_track - y_v,
         lead: p.x,
@@ -658,7 +668,7 @@ impl ContactGeometry {
             // First-order lead x = s r tan δ sin ψ (module documentation).
             let s = yaw.sin();
             for (w, side) in g.wheels.iter_mut().zip(SIDE_SIGN) {
-                w.lead = side * w.radius * w.angle.tan() * s;
+                w.lead = side * w.radius * w.sin_cos[0] / w.sin_cos[1] * s;
             }
             return Some(g);
         }
@@ -892,8 +902,8 @@ pub struct WheelForces {
     pub vertical: f64,
     /// Q: lateral force on the rail, positive outward (towards the field side) [N].
     pub lateral: f64,
-    /// Contact angle [rad].
-    pub angle: f64,
+    /// sin δ and cos δ of the contact normal the force acts along ([`angle`](Self::angle)).
+    pub normal_sin_cos: [f64; 2],
     /// −dQ/du: how much Q drops per unit outward velocity u of the rail head under the wheel,
     /// with the creep's saturation held [N s/m]. On elastic track the rail's lateral step takes
     /// this creep damper implicitly (crate::track::window).
@@ -901,6 +911,12 @@ pub struct WheelForces {
 }
 
 impl WheelForces {
+    /// Contact angle δ of the normal the force acts along [rad] (computed on demand: the
+    /// step does not need it).
+    pub fn angle(&self) -> f64 {
+        self.normal_sin_cos[0].atan2(self.normal_sin_cos[1])
+    }
+
     /// Derailment coefficient Q/P [-]; 0 for an unloaded wheel.
     pub fn derailment_coefficient(&self) -> f64 {
         if self.vertical > 0.0 {
@@ -1025,7 +1041,7 @@ impl WheelRailContact {
         for (i, wc) in wheels.iter_mut().enumerate() {
             let s = SIDE_SIGN[i];
             let g = geometry.wheels[i];
-            let (sin_d, cos_d) = g.angle.sin_cos();
+            let [sin_d, cos_d] = g.sin_cos;
             let position = [
                 g.lead - g.arm * tan_yaw,
                 g.arm,
@@ -1325,7 +1341,7 @@ impl WheelRailContact {
                 moment,
                 vertical: force[2],
                 lateral: -s * force[1],
-                angle: w.geometry.angle,
+                normal_sin_cos: w.geometry.sin_cos,
                 // A rail head moving outward at u makes the wheel slip inward by u cos δ
                 // along the tangent, whose creep force's lateral part cos δ pulls the head
                 // back: dQ/du = −f₂₂ cos²δ / V.
