@@ -434,42 +434,131 @@ impl BandedFactor {
 
     /// Solves L Lᵀ x = rhs in place.
     fn solve(&self, x: &mut [f64]) {
+        macro_rules! dispatch {
+            ($($b:literal)*) => {
+                match self.hbw {
+                    $($b => self.solve_fixed::<$b>(x),)*
+                    _ => self.solve_general(x),
+                }
+            };
+        }
+        dispatch!(1 2 3 4 5 6 7 8 9 10 11 12)
+    }
+
+    /// [`solve`](Self::solve) for any half bandwidth.
+    fn solve_general(&self, x: &mut [f64]) {
         for i in 0..self.n {
-            let (j0, row) = self.row(i);
-            let s: f64 = row.iter().zip(&x[j0..i]).map(|(l, y)| l * y).sum();
-            x[i] = (x[i] - s) * self.inverse_diagonal[i];
+            self.forward_row(i, x);
         }
         for i in (0..self.n).rev() {
+            self.backward_row(i, x);
+        }
+    }
+
+    /// Row i of the forward substitution L y = x, in place.
+    fn forward_row(&self, i: usize, x: &mut [f64]) {
+        let (j0, row) = self.row(i);
+        let s: f64 = row.iter().zip(&x[j0..i]).map(|(l, y)| l * y).sum();
+        x[i] = (x[i] - s) * self.inverse_diagonal[i];
+    }
+
+    /// Row i of the back substitution Lᵀ x = y, in place.
+    fn backward_row(&self, i: usize, x: &mut [f64]) {
+        x[i] *= self.inverse_diagonal[i];
+        let xi = x[i];
+        let (j0, row) = self.row(i);
+        for (xj, l) in x[j0..i].iter_mut().zip(row) {
+            *xj -= l * xi;
+        }
+    }
+
+    /// Row i ≥ B of L left of the diagonal: exactly B entries.
+    fn full_row<const B: usize>(&self, i: usize) -> &[f64; B] {
+        let w = B + 1;
+        self.band[i * w..i * w + B].try_into().expect("a band row")
+    }
+
+    /// [`solve`](Self::solve) with the half bandwidth B known at compile time: the rows
+    /// beyond the first B hold exactly B entries left of the diagonal, so their loops unroll
+    /// (the short rows' loop set-up was a third of the window's step). The same operations in
+    /// the same order as [`solve_general`](Self::solve_general): the same bits.
+    fn solve_fixed<const B: usize>(&self, x: &mut [f64]) {
+        let (n, head) = (self.n, B.min(self.n));
+        for i in 0..head {
+            self.forward_row(i, x);
+        }
+        for i in head..n {
+            let row = self.full_row::<B>(i);
+            let before: &[f64; B] = x[i - B..i].try_into().expect("a band row");
+            let mut s = 0.0;
+            for k in 0..B {
+                s += row[k] * before[k];
+            }
+            x[i] = (x[i] - s) * self.inverse_diagonal[i];
+        }
+        for i in (head..n).rev() {
             x[i] *= self.inverse_diagonal[i];
             let xi = x[i];
-            let (j0, row) = self.row(i);
-            for (xj, l) in x[j0..i].iter_mut().zip(row) {
-                *xj -= l * xi;
+            let row = self.full_row::<B>(i);
+            let before: &mut [f64; B] = (&mut x[i - B..i]).try_into().expect("a band row");
+            for k in 0..B {
+                before[k] -= row[k] * xi;
             }
+        }
+        for i in (0..head).rev() {
+            self.backward_row(i, x);
         }
     }
 
     /// [`solve`](Self::solve) for two right-hand sides side by side: one pass over L.
     fn solve_pair(&self, x: &mut [f64], y: &mut [f64]) {
-        for i in 0..self.n {
-            let (j0, row) = self.row(i);
+        macro_rules! dispatch {
+            ($($b:literal)*) => {
+                match self.hbw {
+                    $($b => self.solve_pair_fixed::<$b>(x, y),)*
+                    _ => {
+                        self.solve_general(x);
+                        self.solve_general(y);
+                    }
+                }
+            };
+        }
+        dispatch!(1 2 3 4 5 6 7 8 9 10 11 12)
+    }
+
+    /// [`solve_fixed`](Self::solve_fixed) for two right-hand sides.
+    fn solve_pair_fixed<const B: usize>(&self, x: &mut [f64], y: &mut [f64]) {
+        let (n, head) = (self.n, B.min(self.n));
+        for i in 0..head {
+            self.forward_row(i, x);
+            self.forward_row(i, y);
+        }
+        for i in head..n {
+            let row = self.full_row::<B>(i);
+            let bx: &[f64; B] = x[i - B..i].try_into().expect("a band row");
+            let by: &[f64; B] = y[i - B..i].try_into().expect("a band row");
             let (mut sx, mut sy) = (0.0, 0.0);
-            for (k, l) in row.iter().enumerate() {
-                sx += l * x[j0 + k];
-                sy += l * y[j0 + k];
+            for k in 0..B {
+                sx += row[k] * bx[k];
+                sy += row[k] * by[k];
             }
             x[i] = (x[i] - sx) * self.inverse_diagonal[i];
             y[i] = (y[i] - sy) * self.inverse_diagonal[i];
         }
-        for i in (0..self.n).rev() {
-            x[i] *= self.inverse_diagonal[i];
-            y[i] *= self.inverse_diagonal[i];
-            let (xi, yi) = (x[i], y[i]);
-            let (j0, row) = self.row(i);
-            for (k, l) in row.iter().enumerate() {
-                x[j0 + k] -= l * xi;
-                y[j0 + k] -= l * yi;
+        for i in (head..n).rev() {
+            let row = self.full_row::<B>(i);
+            for z in [&mut *x, &mut *y] {
+                z[i] *= self.inverse_diagonal[i];
+                let zi = z[i];
+                let before: &mut [f64; B] = (&mut z[i - B..i]).try_into().expect("a band row");
+                for k in 0..B {
+                    before[k] -= row[k] * zi;
+                }
             }
+        }
+        for i in (0..head).rev() {
+            self.backward_row(i, x);
+            self.backward_row(i, y);
         }
     }
 }
@@ -595,6 +684,47 @@ mod tests {
         for i in 0..n {
             let r: f64 = (0..n).map(|j| k[i * n + j] * s.displacement()[j]).sum();
             assert!((r - f[i]).abs() < 1e-12, "row {i}: {r} vs {}", f[i]);
+        }
+    }
+
+    /// A diagonally dominant SPD band of half bandwidth `b` on `n` dofs, factored.
+    fn band_factor(n: usize, b: usize) -> BandedFactor {
+        let mut builder = StructureBuilder::new(n);
+        for i in 0..n {
+            builder.add_spring(&[(i, 1.0)], 10.0 * b as f64 + i as f64, 0.0);
+            for d in 1..=b.min(n - 1 - i) {
+                builder.add_spring(&[(i, 1.0), (i + d, -0.3)], 1.0 + 0.1 * d as f64, 0.0);
+            }
+        }
+        let s = builder.build(1.0);
+        assert_eq!(s.half_bandwidth(), b);
+        BandedFactor::new(s.banded(|[_, _, k]| k), n, b)
+    }
+
+    #[test]
+    fn the_unrolled_band_solves_give_the_bits_of_the_general_one() {
+        for (n, b) in [
+            (40, 1),
+            (40, 5),
+            (40, 8),
+            (9, 8),
+            (5, 4),
+            (40, 12),
+            (40, 14),
+        ] {
+            let factor = band_factor(n, b);
+            let rhs: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();
+            let mut general = rhs.clone();
+            factor.solve_general(&mut general);
+            let mut fixed = rhs.clone();
+            factor.solve(&mut fixed);
+            assert_eq!(fixed, general, "n = {n}, b = {b}");
+            let other: Vec<f64> = rhs.iter().map(|x| x * x - 0.2).collect();
+            let (mut x, mut y) = (rhs.clone(), other.clone());
+            factor.solve_pair(&mut x, &mut y);
+            let mut y_general = other.clone();
+            factor.solve_general(&mut y_general);
+            assert_eq!((x, y), (general, y_general), "pair, n = {n}, b = {b}");
         }
     }
 
