@@ -126,7 +126,7 @@ impl StructureBuilder {
             column,
             values,
             factor: BandedFactor::default(),
-            damping_stiffness: Vec::new(),
+            step_matrix: StepMatrix::default(),
             u: vec![0.0; n],
             v: vec![0.0; n],
             a: vec![0.0; n],
@@ -137,7 +137,7 @@ impl StructureBuilder {
             n,
             hbw,
         );
-        s.damping_stiffness = s.values.iter().map(|&[_, c, k]| [c, k]).collect();
+        s.step_matrix = StepMatrix::new(&s);
         s
     }
 }
@@ -155,8 +155,8 @@ pub struct LinearStructure {
     values: Vec<[f64; 3]>,
     /// Cholesky factor of S.
     factor: BandedFactor,
-    /// [C, K] of `values`, in the same order: what the step reads.
-    damping_stiffness: Vec<[f64; 2]>,
+    /// [C, K]: what the step reads.
+    step_matrix: StepMatrix,
     /// Displacement, velocity, acceleration.
     u: Vec<f64>,
     v: Vec<f64>,
@@ -230,15 +230,9 @@ impl LinearStructure {
     /// for the track's use).
     pub fn step(&mut self, f: &[f64]) {
         self.predict();
-        for (i, (r, &fi)) in self.rhs.iter_mut().zip(f).enumerate() {
-            let mut sum = fi;
-            for e in self.row_start[i]..self.row_start[i + 1] {
-                let j = self.column[e] as usize;
-                let [c, k] = self.damping_stiffness[e];
-                sum -= k * self.u[j] + c * self.v[j];
-            }
-            *r = sum;
-        }
+        self.rhs.copy_from_slice(f);
+        self.step_matrix
+            .subtract_forces([(&self.u, &self.v, &mut self.rhs)]);
         self.factor.solve(&mut self.rhs);
         self.correct();
     }
@@ -297,17 +291,12 @@ impl LinearStructure {
         debug_assert!(self.n == twin.n && self.hbw == twin.hbw && self.h == twin.h);
         self.predict();
         twin.predict();
-        for i in 0..self.n {
-            let (mut r, mut q) = (f[i], g[i]);
-            for e in self.row_start[i]..self.row_start[i + 1] {
-                let j = self.column[e] as usize;
-                let [c, k] = self.damping_stiffness[e];
-                r -= k * self.u[j] + c * self.v[j];
-                q -= k * twin.u[j] + c * twin.v[j];
-            }
-            self.rhs[i] = r;
-            twin.rhs[i] = q;
-        }
+        self.rhs.copy_from_slice(f);
+        twin.rhs.copy_from_slice(g);
+        self.step_matrix.subtract_forces([
+            (&self.u, &self.v, &mut self.rhs),
+            (&twin.u, &twin.v, &mut twin.rhs),
+        ]);
         self.factor.solve_pair(&mut self.rhs, &mut twin.rhs);
         self.correct();
         twin.correct();
@@ -379,6 +368,108 @@ impl LinearStructure {
             }
         }
         out
+    }
+}
+
+/// C and K as a Newmark step reads them, [c, k] per entry: in compressed rows, and for the
+/// rows whose band lies inside the structure also as the full band of 2b + 1 entries (zeros
+/// included), whose loops unroll.
+#[derive(Debug, Clone, Default)]
+struct StepMatrix {
+    n: usize,
+    hbw: usize,
+    row_start: Vec<usize>,
+    column: Vec<u32>,
+    values: Vec<[f64; 2]>,
+    /// Row i, column i − b + d at i (2b + 1) + d.
+    band: Vec<[f64; 2]>,
+}
+
+impl StepMatrix {
+    fn new(s: &LinearStructure) -> StepMatrix {
+        let (n, b) = (s.n, s.hbw);
+        let w = 2 * b + 1;
+        let mut band = vec![[0.0; 2]; n * w];
+        for i in 0..n {
+            for e in s.row_start[i]..s.row_start[i + 1] {
+                let j = s.column[e] as usize;
+                let [_, c, k] = s.values[e];
+                band[i * w + j + b - i] = [c, k];
+            }
+        }
+        StepMatrix {
+            n,
+            hbw: b,
+            row_start: s.row_start.clone(),
+            column: s.column.clone(),
+            values: s.values.iter().map(|&[_, c, k]| [c, k]).collect(),
+            band,
+        }
+    }
+
+    /// out −= K u + C v for each (u, v, out), in one pass over the matrix.
+    fn subtract_forces<const R: usize>(&self, sets: [(&[f64], &[f64], &mut [f64]); R]) {
+        macro_rules! dispatch {
+            ($($b:literal $w:literal)*) => {
+                match self.hbw {
+                    $($b => self.subtract_fixed::<R, $b, $w>(sets),)*
+                    _ => {
+                        let mut sets = sets;
+                        self.subtract_general(&mut sets, 0..self.n)
+                    }
+                }
+            };
+        }
+        dispatch!(1 3 2 5 3 7 4 9 5 11 6 13 7 15 8 17 9 19 10 21 11 23 12 25)
+    }
+
+    /// [`subtract_forces`](Self::subtract_forces) over `rows`, from the compressed rows.
+    fn subtract_general<const R: usize>(
+        &self,
+        sets: &mut [(&[f64], &[f64], &mut [f64]); R],
+        rows: std::ops::Range<usize>,
+    ) {
+        for i in rows {
+            let (rs, re) = (self.row_start[i], self.row_start[i + 1]);
+            for (u, v, out) in sets.iter_mut() {
+                let mut sum = out[i];
+                for (&j, &[c, k]) in self.column[rs..re].iter().zip(&self.values[rs..re]) {
+                    let j = j as usize;
+                    sum -= k * u[j] + c * v[j];
+                }
+                out[i] = sum;
+            }
+        }
+    }
+
+    /// [`subtract_forces`](Self::subtract_forces) with the half bandwidth B (W = 2B + 1)
+    /// known at compile time. The band's zeros change no sum (x − (0·u + 0·v) = x), and its
+    /// entries run in the compressed rows' column order: the same bits.
+    fn subtract_fixed<const R: usize, const B: usize, const W: usize>(
+        &self,
+        mut sets: [(&[f64], &[f64], &mut [f64]); R],
+    ) {
+        let n = self.n;
+        if n <= 2 * B {
+            return self.subtract_general(&mut sets, 0..n);
+        }
+        self.subtract_general(&mut sets, 0..B);
+        for i in B..n - B {
+            let row: &[[f64; 2]; W] = self.band[i * W..(i + 1) * W]
+                .try_into()
+                .expect("a band row");
+            for (u, v, out) in sets.iter_mut() {
+                let us: &[f64; W] = u[i - B..=i + B].try_into().expect("a band row");
+                let vs: &[f64; W] = v[i - B..=i + B].try_into().expect("a band row");
+                let mut sum = out[i];
+                for d in 0..W {
+                    let [c, k] = row[d];
+                    sum -= k * us[d] + c * vs[d];
+                }
+                out[i] = sum;
+            }
+        }
+        self.subtract_general(&mut sets, n - B..n);
     }
 }
 
@@ -725,6 +816,46 @@ mod tests {
             let mut y_general = other.clone();
             factor.solve_general(&mut y_general);
             assert_eq!((x, y), (general, y_general), "pair, n = {n}, b = {b}");
+        }
+    }
+
+    #[test]
+    fn the_unrolled_internal_forces_give_the_bits_of_the_compressed_rows() {
+        for (n, b) in [(40, 1), (40, 5), (40, 8), (17, 8), (12, 8), (40, 14)] {
+            let mut builder = StructureBuilder::new(n);
+            for i in 0..n {
+                builder.add_spring(&[(i, 1.0)], 10.0 + i as f64, 0.1 * i as f64);
+                // Every third coupling only: the band holds zeros between entries.
+                for d in (1..=b.min(n - 1 - i)).filter(|d| d % 3 != 2 || *d == b) {
+                    builder.add_spring(&[(i, 1.0), (i + d, -0.3)], 1.0 + d as f64, 0.7);
+                }
+            }
+            let s = builder.build(1e-3);
+            assert_eq!(s.half_bandwidth(), b);
+            let u: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();
+            let v: Vec<f64> = (0..n).map(|i| (i as f64 * 0.11).cos()).collect();
+            let f: Vec<f64> = (0..n).map(|i| 1.0 + i as f64).collect();
+            let (mut fixed, mut general) = (f.clone(), f.clone());
+            s.step_matrix.subtract_forces([(&u, &v, &mut fixed)]);
+            s.step_matrix
+                .subtract_general(&mut [(&u[..], &v[..], &mut general[..])], 0..n);
+            assert_eq!(fixed, general, "n = {n}, b = {b}");
+            let (mut x, mut y) = (f.clone(), f.clone());
+            s.step_matrix
+                .subtract_forces([(&u, &v, &mut x), (&v, &u, &mut y)]);
+            let mut y_general = f.clone();
+            s.step_matrix
+                .subtract_general(&mut [(&v[..], &u[..], &mut y_general[..])], 0..n);
+            assert_eq!((x, y), (general, y_general), "pair, n = {n}, b = {b}");
+            // And both are f − K u − C v.
+            let (k, c) = (s.dense(|[_, _, k]| k), s.dense(|[_, c, _]| c));
+            for i in 0..n {
+                let r = f[i]
+                    - (0..n)
+                        .map(|j| k[i * n + j] * u[j] + c[i * n + j] * v[j])
+                        .sum::<f64>();
+                assert!((fixed[i] - r).abs() < 1e-12 * (1.0 + r.abs()), "row {i}");
+            }
         }
     }
 
