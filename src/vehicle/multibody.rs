@@ -526,14 +526,21 @@ impl Multibody {
         }
     }
 
-    /// Adds force `f` and torque `m` acting at point p of body i.
+    /// Adds force `f` and its moment, acting at point p (body axes) of body i.
     fn add_at(force: &mut [Coords], s: &MultibodyState, i: usize, p: [f64; 3], f: [f64; 3]) {
         if i == GROUND {
             return;
         }
-        let q = &s.q[i];
-        let r = cross(rotation(q), p);
-        let arm = [p[0] + r[0], p[1] + r[1], p[2] + r[2]];
+        let r = cross(rotation(&s.q[i]), p);
+        Self::add_at_arm(force, i, [p[0] + r[0], p[1] + r[1], p[2] + r[2]], f);
+    }
+
+    /// Adds force `f` acting at arm `arm` (the point's offset from the centre of mass, rotated
+    /// with the body) of body i.
+    fn add_at_arm(force: &mut [Coords], i: usize, arm: [f64; 3], f: [f64; 3]) {
+        if i == GROUND {
+            return;
+        }
         let m = cross(arm, f);
         let out = &mut force[i];
         for k in 0..3 {
@@ -555,10 +562,16 @@ impl Multibody {
         let l = &e.link;
         let (qa, va) = Self::body_q(s, l.a);
         let (qb, vb) = Self::body_q(s, l.b);
+        // The attachment points' rotated offsets serve both the displacement and the
+        // moment arms of the forces.
+        let (ra, rb) = (cross(rotation(qa), l.pa), cross(rotation(qb), l.pb));
         let d = {
-            let (ua, ub) = (point_displacement(qa, l.pa), point_displacement(qb, l.pb));
+            let ua = [qa[X] + ra[0], qa[Y] + ra[1], qa[Z] + ra[2]];
+            let ub = [qb[X] + rb[0], qb[Y] + rb[1], qb[Z] + rb[2]];
             [ub[0] - ua[0], ub[1] - ua[1], ub[2] - ua[2]]
         };
+        let arm_a = [l.pa[0] + ra[0], l.pa[1] + ra[1], l.pa[2] + ra[2]];
+        let arm_b = [l.pb[0] + rb[0], l.pb[1] + rb[1], l.pb[2] + rb[2]];
         let dv = {
             let (ua, ub) = (point_displacement(va, l.pa), point_displacement(vb, l.pb));
             [ub[0] - ua[0], ub[1] - ua[1], ub[2] - ua[2]]
@@ -576,8 +589,8 @@ impl Multibody {
                         f[i] = f[i].max(0.0);
                     }
                 }
-                Self::add_at(force, s, l.b, l.pb, f);
-                Self::add_at(force, s, l.a, l.pa, [-f[0], -f[1], -f[2]]);
+                Self::add_at_arm(force, l.b, arm_b, f);
+                Self::add_at_arm(force, l.a, arm_a, [-f[0], -f[1], -f[2]]);
                 if k.k_rot != [0.0; 3] || k.c_rot != [0.0; 3] {
                     let mut m = [0.0; 3];
                     for i in 0..3 {
@@ -594,8 +607,8 @@ impl Multibody {
                 let rate = n[0] * dv[0] + n[1] * dv[1] + n[2] * dv[2];
                 let t = -(bar.k * stretch + bar.c * rate);
                 let f = [t * n[0], t * n[1], t * n[2]];
-                Self::add_at(force, s, l.b, l.pb, f);
-                Self::add_at(force, s, l.a, l.pa, [-f[0], -f[1], -f[2]]);
+                Self::add_at_arm(force, l.b, arm_b, f);
+                Self::add_at_arm(force, l.a, arm_a, [-f[0], -f[1], -f[2]]);
             }
             ElementKind::Friction(fr) => {
                 let n = normal_load(fr.normal_axis, fr.normal_preload, fr.normal_gain);
@@ -612,8 +625,8 @@ impl Multibody {
                         f[i] = -scale * dv[i];
                     }
                 }
-                Self::add_at(force, s, l.b, l.pb, f);
-                Self::add_at(force, s, l.a, l.pa, [-f[0], -f[1], -f[2]]);
+                Self::add_at_arm(force, l.b, arm_b, f);
+                Self::add_at_arm(force, l.a, arm_a, [-f[0], -f[1], -f[2]]);
             }
             ElementKind::FrictionTorque(ft) => {
                 let n = normal_load(ft.normal_axis, ft.normal_preload, ft.normal_gain);

@@ -49,9 +49,15 @@ impl HertzSpring {
 
     /// Normal force of the Hertz spring in series with a linear compliance c [m/N] (the rail's
     /// immediate response to the force within one implicit step), and its cube root: the
-    /// P ≥ 0 with G P^{2/3} + c P = δ. In s = P^{1/3} the residual G s² + c s³ − δ is convex for
-    /// s > 0, so Newton from the Hertz-only root (an upper bound) descends monotonically onto
-    /// the root.
+    /// P ≥ 0 with G P^{2/3} + c P = δ.
+    ///
+    /// In s = P^{1/3} = s_H t, s_H = √(δ/G) the Hertz-only root, the equation is
+    /// t² + κ t³ = 1 with the one parameter κ = c s_H / G, so t(κ) is tabulated once
+    /// ([`SERIES_ROOT`], error < 10⁻⁴ for κ ≤ 2.5; ≈ 0.4 on the default track) and Newton's method polishes it: its residual is convex
+    /// in s > 0 and its error after a step is about the square of that step's relative size
+    /// (the ratio f''/2f' is ≈ 1 in t), so it stops after a step below 10⁻⁷ of s, at an error
+    /// below 10⁻¹³: two steps where the Hertz-only start took five or six, each on the
+    /// critical path of a wheel's contact (a tenth of a focused vehicle's step).
     pub fn force_in_series(&self, approach: f64, compliance: f64) -> (f64, f64) {
         if approach <= 0.0 {
             return (0.0, 0.0);
@@ -60,12 +66,14 @@ impl HertzSpring {
             return self.force_and_cube_root(approach);
         }
         let g = self.constant;
-        let mut s = (approach / g).sqrt();
+        let hertz_root = (approach / g).sqrt();
+        let kappa = compliance * hertz_root / g;
+        let mut s = hertz_root * series_root_estimate(kappa);
         for _ in 0..30 {
             let residual = g * s * s + compliance * s * s * s - approach;
             let step = residual / (2.0 * g * s + 3.0 * compliance * s * s);
             s -= step;
-            if step.abs() <= 1e-13 * s {
+            if step.abs() <= 1e-7 * s {
                 break;
             }
         }
@@ -188,6 +196,43 @@ impl EllipseShape {
     }
 }
 
+/// Intervals of the table of the series root t(κ) of t² + κ t³ = 1, over u = κ/(1 + κ) ∈ [0, 1].
+const SERIES_INTERVALS: usize = 128;
+
+/// t(κ) at u = k / [`SERIES_INTERVALS`] ([`HertzSpring::force_in_series`]), computed at compile
+/// time.
+const SERIES_ROOT: [f64; SERIES_INTERVALS + 1] = series_root_table();
+
+const fn series_root_table() -> [f64; SERIES_INTERVALS + 1] {
+    let mut table = [0.0; SERIES_INTERVALS + 1];
+    let mut k = 0;
+    // At u = 1 (κ → ∞) the root is 0, the table's initial value.
+    while k < SERIES_INTERVALS {
+        let u = k as f64 / SERIES_INTERVALS as f64;
+        let kappa = u / (1.0 - u);
+        // Newton from t = 1, above the root of a convex residual: a monotone descent.
+        let mut t = 1.0;
+        let mut i = 0;
+        while i < 100 {
+            let residual = t * t + kappa * t * t * t - 1.0;
+            t -= residual / (2.0 * t + 3.0 * kappa * t * t);
+            i += 1;
+        }
+        table[k] = t;
+        k += 1;
+    }
+    table
+}
+
+/// t(κ) interpolated in [`SERIES_ROOT`].
+#[inline]
+fn series_root_estimate(kappa: f64) -> f64 {
+    let at = kappa / (1.0 + kappa) * SERIES_INTERVALS as f64;
+    let i = (at as usize).min(SERIES_INTERVALS - 1);
+    let f = at - i as f64;
+    SERIES_ROOT[i] + f * (SERIES_ROOT[i + 1] - SERIES_ROOT[i])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -203,6 +248,45 @@ mod tests {
         let (plain, plain_root) = h.force_and_cube_root(delta);
         assert!((plain_root / plain.cbrt() - 1.0).abs() < 1e-14);
         assert_eq!(h.force_in_series(-1e-6, c), (0.0, 0.0));
+    }
+
+    /// Over compliances from a thousandth of the Hertz spring's to a thousand times it, the
+    /// tabulated start and its Newton polish solve G P^{2/3} + c P = δ to 10⁻¹³.
+    #[test]
+    fn the_series_spring_is_solved_over_all_compliance_ratios() {
+        let h = HertzSpring::worn_tread(0.42);
+        for p in [1e3, 5e4, 1.2e5, 4e5] {
+            // The Hertz spring's own compliance at P: δ_H / P.
+            let own = h.approach(p) / p;
+            for ratio in [1e-3, 0.1, 0.5, 1.0, 3.0, 30.0, 1e3] {
+                let c = ratio * own;
+                let delta = h.approach(p) + c * p;
+                let (force, root) = h.force_in_series(delta, c);
+                assert!(
+                    (force / p - 1.0).abs() < 1e-13 && (root / p.cbrt() - 1.0).abs() < 1e-13,
+                    "P = {p}, c = {ratio} δ_H/P: {force}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_series_root_table_solves_its_equation() {
+        for (k, &t) in SERIES_ROOT.iter().enumerate().take(SERIES_INTERVALS) {
+            let u = k as f64 / SERIES_INTERVALS as f64;
+            let kappa = u / (1.0 - u);
+            assert!((t * t + kappa * t * t * t - 1.0).abs() < 1e-15, "k = {k}");
+        }
+        assert_eq!(SERIES_ROOT[SERIES_INTERVALS], 0.0);
+        // Where the wheels run (κ ≈ 0.4 on the default track: c ≈ 3×10⁻¹⁰ m/N within the
+        // step), and well beyond, the interpolation is within 10⁻⁴.
+        for kappa in [0.01, 0.3, 0.4, 1.0, 2.5] {
+            let t = series_root_estimate(kappa);
+            assert!(
+                (t * t + kappa * t * t * t - 1.0).abs() < 1e-4,
+                "κ = {kappa}"
+            );
+        }
     }
 
     #[test]
