@@ -1090,7 +1090,8 @@ impl WheelRailContact {
         rolling_speed: f64,
         spin: f64,
     ) -> (Creepage, CreepForce, f64) {
-        let at = |k: usize| (w.slip[k] + spin * w.slip_per_spin[k]) / rolling_speed;
+        let per_speed = 1.0 / rolling_speed;
+        let at = |k: usize| (w.slip[k] + spin * w.slip_per_spin[k]) * per_speed;
         let creepage = Creepage {
             longitudinal: at(0),
             lateral: at(1),
@@ -1123,7 +1124,7 @@ impl WheelRailContact {
     /// over ω (each iteration then only saturates).
     fn linear_parts(&self, state: &ContactState) -> [[CreepForce; 2]; 2] {
         let g = self.params.material.shear_modulus;
-        let v = state.rolling_speed;
+        let per_speed = 1.0 / state.rolling_speed;
         state.wheels.map(|w| {
             if w.normal_force <= 0.0 {
                 return [CreepForce::default(); 2];
@@ -1137,9 +1138,9 @@ impl WheelRailContact {
                     b,
                     &c,
                     &Creepage {
-                        longitudinal: x[0] / v,
-                        lateral: x[1] / v,
-                        spin: x[2] / v,
+                        longitudinal: x[0] * per_speed,
+                        lateral: x[1] * per_speed,
+                        spin: x[2] * per_speed,
                     },
                 )
             };

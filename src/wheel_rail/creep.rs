@@ -171,7 +171,8 @@ pub fn shen_hedrick_elkins(linear: CreepForce, friction_limit: f64) -> CreepForc
         return CreepForce::default();
     }
     let (saturated, _) = saturated_resultant(beta, friction_limit);
-    let scale = saturated / beta;
+    // As in `shen_hedrick_elkins_with_rate`, which must give the same force.
+    let scale = saturated * (1.0 / beta);
     CreepForce {
         longitudinal: linear.longitudinal * scale,
         lateral: linear.lateral * scale,
@@ -179,13 +180,19 @@ pub fn shen_hedrick_elkins(linear: CreepForce, friction_limit: f64) -> CreepForc
 }
 
 /// The saturated resultant φ(β) = μN·(x − x²/3 + x³/27), x = β/μN, and its slope
-/// φ'(β) = (1 − x/3)², both capped at x = 3 (μN and 0 beyond).
+/// φ'(β) = (1 − x/3)², both capped at x = 3 (μN and 0 beyond). Multiplied by the constants'
+/// reciprocals: a division costs a contact evaluation as much as a dozen products.
 #[inline]
 fn saturated_resultant(beta: f64, friction_limit: f64) -> (f64, f64) {
+    const THIRD: f64 = 1.0 / 3.0;
+    const TWENTY_SEVENTH: f64 = 1.0 / 27.0;
     let x = beta / friction_limit;
     if x <= 3.0 {
-        let t = 1.0 - x / 3.0;
-        (friction_limit * (x - x * x / 3.0 + x * x * x / 27.0), t * t)
+        let t = 1.0 - x * THIRD;
+        (
+            friction_limit * x * (1.0 - x * (THIRD - x * TWENTY_SEVENTH)),
+            t * t,
+        )
     } else {
         (friction_limit, 0.0)
     }
@@ -204,10 +211,11 @@ pub fn shen_hedrick_elkins_with_rate(
         return (CreepForce::default(), CreepForce::default());
     }
     let (saturated, slope) = saturated_resultant(beta, friction_limit);
-    let scale = saturated / beta;
+    let inverse_beta = 1.0 / beta;
+    let scale = saturated * inverse_beta;
     let beta_rate =
-        (linear.longitudinal * rate.longitudinal + linear.lateral * rate.lateral) / beta;
-    let scale_rate = (slope - scale) / beta * beta_rate;
+        (linear.longitudinal * rate.longitudinal + linear.lateral * rate.lateral) * inverse_beta;
+    let scale_rate = (slope - scale) * inverse_beta * beta_rate;
     (
         CreepForce {
             longitudinal: linear.longitudinal * scale,
