@@ -15,7 +15,14 @@
 //! The system is linear and time-invariant (the window is fixed to the ground between its
 //! moves by whole sleeper bays, which keep the matrices), so S = M + γh C + βh² K is
 //! factored once (banded Cholesky). A step is one sparse product with K and C and two banded
-//! triangular solves: O(n·b) with b the half bandwidth, no allocation.
+//! triangular solves: O(n·b) with b the half bandwidth, no allocation. The rows are short
+//! (b = 5 for a vertical rail, 8 for the lateral pair), so their loop set-up cost as much as
+//! their arithmetic: where a row's band lies inside the structure, the product and the solves
+//! run over the full band at a half bandwidth known at compile time (1 to 12), unrolled, in
+//! the same order as the general loops, with the same bits (unit tests below). Measured:
+//! 281 k instructions per step of the default group's window against 415 k with the general
+//! loops; its wall-clock time on this machine did not change measurably (the solves are
+//! recurrences, bound by each row's latency, not by its instruction count).
 
 use std::collections::BTreeMap;
 
