@@ -456,6 +456,7 @@ impl StepMatrix {
         &self,
         mut sets: [(&[f64], &[f64], &mut [f64]); R],
     ) {
+        const { assert!(W == 2 * B + 1, "a band row holds 2B + 1 entries") };
         let n = self.n;
         if n <= 2 * B {
             return self.subtract_general(&mut sets, 0..n);
