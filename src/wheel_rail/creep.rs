@@ -180,8 +180,8 @@ pub fn shen_hedrick_elkins(linear: CreepForce, friction_limit: f64) -> CreepForc
 }
 
 /// The saturated resultant φ(β) = μN·(x − x²/3 + x³/27), x = β/μN, and its slope
-/// φ'(β) = (1 − x/3)², both capped at x = 3 (μN and 0 beyond). Multiplied by the constants'
-/// reciprocals: a division costs a contact evaluation as much as a dozen products.
+/// φ'(β) = (1 − x/3)², both capped at x = 3 (μN and 0 beyond). The constants enter as
+/// reciprocals: in the contact's inner loop a division costs as much as a dozen products.
 #[inline]
 fn saturated_resultant(beta: f64, friction_limit: f64) -> (f64, f64) {
     const THIRD: f64 = 1.0 / 3.0;

@@ -52,12 +52,13 @@ impl HertzSpring {
     /// P ≥ 0 with G P^{2/3} + c P = δ.
     ///
     /// In s = P^{1/3} = s_H t, s_H = √(δ/G) the Hertz-only root, the equation is
-    /// t² + κ t³ = 1 with the one parameter κ = c s_H / G, so t(κ) is tabulated once
-    /// ([`SERIES_ROOT`], error < 10⁻⁴ for κ ≤ 2.5; ≈ 0.4 on the default track) and Newton's method polishes it: its residual is convex
-    /// in s > 0 and its error after a step is about the square of that step's relative size
-    /// (the ratio f''/2f' is ≈ 1 in t), so it stops after a step below 10⁻⁷ of s, at an error
-    /// below 10⁻¹³: two steps where the Hertz-only start took five or six, each on the
-    /// critical path of a wheel's contact (a tenth of a focused vehicle's step).
+    /// t² + κ t³ = 1 with the one parameter κ = c s_H / G (≈ 0.4 on the default track), so
+    /// t(κ) is tabulated once ([`SERIES_ROOT`], error < 10⁻⁴ for κ ≤ 2.5) and Newton's method
+    /// polishes it. Its residual is convex in s > 0 and its error after a step is about the
+    /// square of that step's relative size (the ratio f''/2f' is ≈ 1 in t), so it stops after
+    /// a step below 10⁻⁷ of s, at an error below 10⁻¹³: two steps where the Hertz-only start
+    /// took five or six, each on the critical path of a wheel's contact (a tenth of a focused
+    /// vehicle's step).
     pub fn force_in_series(&self, approach: f64, compliance: f64) -> (f64, f64) {
         if approach <= 0.0 {
             return (0.0, 0.0);
