@@ -4,12 +4,13 @@
 //! car body's amplitude. With `--alignment` it instead runs at the first speed over the FRA
 //! class-6 alignment alone (rigid track, 50 m run-in) and prints each second's largest Q/P,
 //! ΔP/P̄ and wheelset offset from the centre line; `--irregular` runs it over the alignment,
-//! vertical profile and cross-level together (the stand-alone tables have no gauge grid). With `--modes` it linearizes the wagon
+//! vertical profile and cross-level together (the stand-alone tables have no gauge grid),
+//! `--vertical` over the vertical profile alone, `--cross-level` over the cross-level alone. With `--modes` it linearizes the wagon
 //! running centred at each speed (central differences of the accelerations: the smoothed
 //! friction acts as the viscous damping it is at small amplitude) and prints the least damped
 //! modes between 0.3 and 8 Hz with the bodies' coordinates that dominate each.
 //!
-//! `cargo run --release --example wagon_stability -- [--hxd1] [--alignment | --irregular | --modes] [SPEED ...]
+//! `cargo run --release --example wagon_stability -- [--hxd1] [--alignment | --irregular | --vertical | --cross-level | --modes] [SPEED ...]
 //! [section.key=value ...]` (m/s, default 10 to 35; `--hxd1` studies the locomotive instead;
 //! each override replaces one number of the vehicle's table, e.g. `adapter_pad.kx=7.2e6`)
 #[path = "../tests/common/mod.rs"]
@@ -63,8 +64,18 @@ fn wheelset_bodies(mb: &Multibody) -> Vec<usize> {
 }
 
 fn main() {
-    let irregular = std::env::args().any(|a| a == "--irregular");
-    let alignment = irregular || std::env::args().any(|a| a == "--alignment");
+    let flag = |f: &str| std::env::args().any(|a| a == f);
+    let which = if flag("--irregular") {
+        Some(common::Irregularities::AllButGauge)
+    } else if flag("--alignment") {
+        Some(common::Irregularities::Alignment)
+    } else if flag("--vertical") {
+        Some(common::Irregularities::Vertical)
+    } else if flag("--cross-level") {
+        Some(common::Irregularities::CrossLevel)
+    } else {
+        None
+    };
     let modes = std::env::args().any(|a| a == "--modes");
     let loco = std::env::args().any(|a| a == "--hxd1");
     let (overrides, speeds): (Vec<String>, Vec<String>) = std::env::args()
@@ -80,8 +91,8 @@ fn main() {
     } else {
         speeds
     };
-    if alignment {
-        alignment_run(loco, irregular, &overrides, speeds[0]);
+    if let Some(which) = which {
+        alignment_run(loco, which, &overrides, speeds[0]);
         return;
     }
     if modes {
@@ -127,9 +138,8 @@ fn main() {
     }
 }
 
-/// The wagon over the class-6 alignment alone, or with `all` together with the vertical profile
-/// and cross-level (smooth run-in over 50 m).
-fn alignment_run(locomotive: bool, all: bool, overrides: &[String], v: f64) {
+/// The wagon over the class-6 irregularity components `which` (smooth run-in over 50 m).
+fn alignment_run(locomotive: bool, which: common::Irregularities, overrides: &[String], v: f64) {
     use heavy_haul_train::track::irregularity::{IrregularityParams, TrackIrregularity};
     let p = IrregularityParams::load(
         &default_resource_dir().join("track/irregularity_fra_class6.toml"),
@@ -148,11 +158,6 @@ fn alignment_run(locomotive: bool, all: bool, overrides: &[String], v: f64) {
     for second in 0..15 {
         let (mut qp, mut dpp, mut y, mut a) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
         for _ in 0..10_000 {
-            let which = if all {
-                common::Irregularities::AllButGauge
-            } else {
-                common::Irregularities::Alignment
-            };
             let t_mid = t + 0.5 * h;
             let largest =
                 common::follow_irregular_track(&mut mb, &track, which, &offsets, 200.0, v, t_mid);

@@ -494,6 +494,10 @@ pub enum Irregularities {
     /// Alignment, vertical profile and cross-level (each rail's own offsets; the stand-alone
     /// contact tables have no gauge grid, so the gauge component is left out).
     AllButGauge,
+    /// The vertical profile alone (both rails alike).
+    Vertical,
+    /// The cross-level alone (the rails raised and lowered by half of it each).
+    CrossLevel,
 }
 
 /// Puts every wheelset of a stand-alone vehicle running at `v` [m/s] on the irregular track at
@@ -524,6 +528,14 @@ pub fn follow_irregular_track(
             Irregularities::Alignment => {
                 let a = track.at(x).alignment;
                 [a, 0.0, a, 0.0]
+            }
+            Irregularities::Vertical => {
+                let v = track.at(x).vertical;
+                [0.0, v, 0.0, v]
+            }
+            Irregularities::CrossLevel => {
+                let c = 0.5 * track.at(x).cross_level;
+                [0.0, c, 0.0, -c]
             }
         };
         let d = 0.05;
