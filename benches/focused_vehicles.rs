@@ -63,7 +63,9 @@ fn main() {
             );
         }
     }
-    println!("track windows alone (Newmark steps of 1e-4 s under static wheel loads):");
+    // The windows step at the 3D models' step (the formation's [focus] step).
+    let h = default_model_3d().focus().expect("the default focus").step;
+    println!("track windows alone (Newmark steps of {h:e} s under static wheel loads):");
     let p = heavy_haul_train::track::TrackParams::load(
         &heavy_haul_train::config::default_resource_dir().join("track/ballasted_75kg.toml"),
     )
@@ -79,7 +81,7 @@ fn main() {
             bays,
             p.moving_window.elements_per_bay,
             0.0,
-            1e-4,
+            h,
         );
         let loads: Vec<_> = (0..2 * wheelsets)
             .map(|i| heavy_haul_train::track::RailLoad {
@@ -90,12 +92,12 @@ fn main() {
             })
             .collect();
         w.set_static(&loads);
-        let steps = if quick { 20_000 } else { 100_000 };
+        let steps = ((if quick { 2.0 } else { 10.0 }) / h).round() as usize;
         let start = Instant::now();
         for _ in 0..steps {
             w.step(&loads);
         }
-        let r = steps as f64 * 1e-4 / start.elapsed().as_secs_f64();
+        let r = steps as f64 * h / start.elapsed().as_secs_f64();
         println!(
             "  {label:<40} {:>5} dofs {r:>8.2} s/s",
             w.dofs()[0] * 2 + w.dofs()[1]

@@ -8,15 +8,35 @@
 //! track at wave speeds 250, 100, 70, 50 m/s);
 //! add `--elastic` for the elastic track (then also the peak rail displacements, the largest
 //! vertical rail deflection and lateral head displacement under the wheels, and the largest
-//! wheel load P of each focused vehicle).
+//! wheel load P of each focused vehicle), `--step=H` for the 3D models' step H [s] instead of
+//! the formation file's (a step-convergence study).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
 use common::*;
 use heavy_haul_train::vehicle::focus::{WHEELSET_OUTPUTS, WHEEL_OUTPUTS};
 
+/// The default train with its default focused vehicles, their 3D step `step` [s] if given.
+fn model(step: Option<f64>) -> heavy_haul_train::Model {
+    let Some(h) = step else {
+        return default_model_3d();
+    };
+    let default_focus = [107, 106, 108, 169];
+    default_with_focus_edited(&default_focus, "formations/combined_2x10kt.toml", |t| {
+        let line = t
+            .lines()
+            .find(|l| l.starts_with("step = "))
+            .expect("the formation's [focus] step");
+        t.replace(line, &format!("step = {h:e}"))
+    })
+}
+
 fn run(name: &str, before: f64, after: f64, wave: f64, until: f64, elastic: bool) {
-    let mut m = default_model_3d();
+    let step = std::env::args().find_map(|a| {
+        a.strip_prefix("--step=")
+            .map(|h| h.parse::<f64>().expect("--step=H"))
+    });
+    let mut m = model(step);
     m.set_track_elastic(elastic);
     set_line(&mut m, before, after);
     let brake = SyntheticBrake {
@@ -97,7 +117,7 @@ fn run(name: &str, before: f64, after: f64, wave: f64, until: f64, elastic: bool
 
 fn main() {
     let elastic = std::env::args().any(|a| a == "--elastic");
-    let args: Vec<String> = std::env::args().filter(|a| a != "--elastic").collect();
+    let args: Vec<String> = std::env::args().filter(|a| !a.starts_with("--")).collect();
     let mode = args.get(1).cloned().unwrap_or_else(|| "sweep".into());
     match mode.as_str() {
         "lines" => {

@@ -10,7 +10,7 @@
 //! friction acts as the viscous damping it is at small amplitude) and prints the least damped
 //! modes between 0.3 and 8 Hz with the bodies' coordinates that dominate each.
 //!
-//! `cargo run --release --example wagon_stability -- [--hxd1] [--alignment | --irregular | --vertical | --cross-level | --modes] [SPEED ...]
+//! `cargo run --release --example wagon_stability -- [--hxd1] [--alignment | --irregular | --vertical | --cross-level | --modes | --fastest] [SPEED ...]
 //! [section.key=value ...]` (m/s, default 10 to 35; `--hxd1` studies the locomotive instead;
 //! each override replaces one number of the vehicle's table, e.g. `adapter_pad.kx=7.2e6`)
 #[path = "../tests/common/mod.rs"]
@@ -77,6 +77,7 @@ fn main() {
         None
     };
     let modes = std::env::args().any(|a| a == "--modes");
+    let fastest = std::env::args().any(|a| a == "--fastest");
     let loco = std::env::args().any(|a| a == "--hxd1");
     let (overrides, speeds): (Vec<String>, Vec<String>) = std::env::args()
         .skip(1)
@@ -93,6 +94,12 @@ fn main() {
     };
     if let Some(which) = which {
         alignment_run(loco, which, &overrides, speeds[0]);
+        return;
+    }
+    if fastest {
+        for v in speeds {
+            print_fastest(loco, &overrides, v);
+        }
         return;
     }
     if modes {
@@ -183,26 +190,56 @@ fn alignment_run(locomotive: bool, which: common::Irregularities, overrides: &[S
     }
 }
 
-/// The least damped modes of the wagon linearized about its centred run at `v` [m/s].
-fn print_modes(locomotive: bool, overrides: &[String], v: f64) {
+/// The vehicle running centred at `v` [m/s], its longitudinal and vertical running state
+/// settled (0.5 s).
+fn running(locomotive: bool, overrides: &[String], v: f64) -> Multibody {
     let mut mb = vehicle(locomotive, overrides);
     set_speed(&mut mb, v);
-    // Let the longitudinal and vertical running state settle (the run stays centred).
     for _ in 0..5_000 {
         mb.step(1e-4).unwrap();
     }
+    mb
+}
+
+/// A mode shape as "body dof size, ...".
+fn shape_text(shape: &[(String, &str, f64)]) -> String {
+    shape
+        .iter()
+        .map(|(body, dof, size)| format!("{body} {dof} {size:.2}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The eigenvalues of largest |λ| of the vehicle linearized about its centred run at `v` [m/s],
+/// with the RK4 step's amplification |R(λh)| at h = 1, 1.4 and 2 × 10⁻⁴ s (above 1: the step
+/// is unstable for that mode).
+fn print_fastest(locomotive: bool, overrides: &[String], v: f64) {
+    let mut mb = running(locomotive, overrides, v);
+    println!("{v:>5.1} m/s:");
+    for e in modes::fastest(&mut mb, 8) {
+        let r = |h: f64| modes::rk4_amplification(e.value, h);
+        println!(
+            "  λ = {:>9.0} {:+9.0}i 1/s, |R| {:.3} / {:.3} / {:.3}: {}",
+            e.value.re,
+            e.value.im,
+            r(1e-4),
+            r(1.4e-4),
+            r(2e-4),
+            shape_text(&e.shape)
+        );
+    }
+}
+
+/// The least damped modes of the wagon linearized about its centred run at `v` [m/s].
+fn print_modes(locomotive: bool, overrides: &[String], v: f64) {
+    let mut mb = running(locomotive, overrides, v);
     println!("{v:>5.1} m/s:");
     for m in modes::modes(&mut mb, 0.3..8.0).iter().take(4) {
-        let shape: Vec<String> = m
-            .shape
-            .iter()
-            .map(|(body, dof, size)| format!("{body} {dof} {size:.2}"))
-            .collect();
         println!(
             "  {:.2} Hz, damping ratio {:+.3}: {}",
             m.frequency,
             m.damping_ratio,
-            shape.join(", ")
+            shape_text(&m.shape)
         );
     }
 }

@@ -116,6 +116,20 @@ fn issue_3_wagon_rolls_along_a_skewed_track_without_creep() {
     }
 }
 
+/// The wagon running centred at `v` [m/s], its longitudinal and vertical running state settled
+/// (0.5 s).
+fn running_wagon(v: f64) -> Multibody {
+    let (mut mb, _) = wagon();
+    mb.frames[0] = FrameInputs {
+        speed: v,
+        ..Default::default()
+    };
+    for _ in 0..5_000 {
+        mb.step(1e-4).unwrap();
+    }
+    mb
+}
+
 /// Named after the finding it pins (issue 3): with the spring seat above the adapter pads the
 /// side frame was an inverted pendulum, and the bogie's lateral mode had a damping ratio of
 /// 0.002 at 22.5 m/s. Hanging from its pads, linearized about the centred run at 22.5 m/s
@@ -126,14 +140,7 @@ fn issue_3_wagon_rolls_along_a_skewed_track_without_creep() {
 #[test]
 fn issue_3_the_wagon_s_modes_are_damped_at_80_km_h() {
     let least_damped = |v: f64| {
-        let (mut mb, _) = wagon();
-        mb.frames[0] = FrameInputs {
-            speed: v,
-            ..Default::default()
-        };
-        for _ in 0..5_000 {
-            mb.step(1e-4).unwrap();
-        }
+        let mut mb = running_wagon(v);
         let modes = modes::modes(&mut mb, 0.3..8.0);
         println!("{v} m/s: {:?}", &modes[..2]);
         modes[0].clone()
@@ -147,4 +154,45 @@ fn issue_3_the_wagon_s_modes_are_damped_at_80_km_h() {
         (1.5..3.0).contains(&at_108.frequency) && *dof == "y",
         "{at_108:?}"
     );
+}
+
+/// Named after the finding it pins (issue 4, the 3D step): the wagon's fastest modes are real
+/// ones, set by its smoothed friction (the bolsters' roll against the wedges) and by its
+/// wheelsets' creep damping (largest at the creep-speed floor), and the explicit RK4 step of
+/// the default formation must not amplify them: |R(λh)| ≤ max(1, |e^{λh}|) for every
+/// eigenvalue of the wagon linearized about its centred run, at 22.5 m/s and at 1 m/s (below
+/// the floor). Measured at h = 2×10⁻⁴ s: the fastest λ ≈ −9.3×10³ 1/s at 22.5 m/s (the
+/// bolsters' roll, |R| = 0.30) and −1.17×10⁴ 1/s at 1 m/s (the wheelsets' lateral mode at the
+/// floor, |R| = 0.52). With the wedges smoothed below 0.01 m/s the bolsters' roll had
+/// λ ≈ −2.24×10⁴ 1/s, |R| = 8.4; with a floor of 2 m/s the wheelsets' lateral mode had
+/// −1.67×10⁴ 1/s, |R| = 2.2: either chattered and moved the level braking run's peaks by
+/// 8–12 % (focus_study --step).
+#[test]
+fn issue_4_the_wagon_s_fastest_modes_are_stable_at_the_default_step() {
+    let formation: toml::Table =
+        std::fs::read_to_string(default_resource_dir().join("formations/combined_2x10kt.toml"))
+            .unwrap()
+            .parse()
+            .unwrap();
+    let h = formation["focus"]["step"].as_float().unwrap();
+    for v in [22.5, 1.0] {
+        let mut mb = running_wagon(v);
+        let fastest = modes::fastest(&mut mb, usize::MAX);
+        for e in &fastest {
+            // No more growth per step than the mode's own (a few physical modes are undamped).
+            let own = (e.value.re * h).exp().max(1.0);
+            let r = modes::rk4_amplification(e.value, h);
+            assert!(
+                r <= own + 1e-9,
+                "{v} m/s, h = {h} s: |R| = {r:.6} for λ = {} 1/s, {:?}",
+                e.value,
+                e.shape
+            );
+        }
+        println!(
+            "{v} m/s: fastest λ = {:.0} 1/s, |R| = {:.3} at h = {h} s",
+            fastest[0].value,
+            modes::rk4_amplification(fastest[0].value, h)
+        );
+    }
 }

@@ -6,9 +6,9 @@
 //! The finite-element rail has rotational degrees of freedom and short elements, whose highest
 //! frequencies (tens of kHz) would hold an explicit scheme to steps of 10⁻⁶ s. The quantities
 //! the product reports (wheel loads, Q/P, rail displacements during braking at ≤ 22 m/s) live
-//! below a few hundred Hz, so the track takes the vehicles' step (10⁻⁴ s) with Newmark's
-//! method, unconditionally stable, with γ = 0.6 (see [`GAMMA`]): second order in the
-//! frequencies that matter, a little damping where ωh ≳ 1.
+//! below a few hundred Hz, so the track takes the vehicles' step (2×10⁻⁴ s) with Newmark's
+//! method, unconditionally stable, with γ = 0.7 (see [`GAMMA`]): close to second order in the
+//! frequencies that matter, damping where ωh ≳ 1.
 //!
 //! # Cost
 //!
@@ -26,13 +26,18 @@
 
 use std::collections::BTreeMap;
 
-/// Newmark's γ and β: γ = 0.6 > ½ with β = (γ + ½)²/4, unconditionally stable with a slight
-/// damping of the highest frequencies (spectral radius 0.82 as ωh → ∞; damping ratio
-/// ≈ (γ − ½) ωh / 2, 0.3 % at 100 Hz and 10⁻⁴ s). Why not the trapezoidal rule (γ = ½,
-/// β = ¼), which conserves energy: the staggered coupling to the wheels (crate::vehicle::focus)
-/// feeds the contact modes at ωh ≈ 1 with a gain near one, and there the trapezoidal rule has
-/// no damping to spare.
-pub const GAMMA: f64 = 0.6;
+/// Newmark's γ and β: γ = 0.7 > ½ with β = (γ + ½)²/4, unconditionally stable with a
+/// damping of the highest frequencies (spectral radius (1.5 − γ)/(½ + γ) = 0.67 as ωh → ∞;
+/// damping ratio ≈ (γ − ½) ωh / 2, 1.3 % at 100 Hz and 2×10⁻⁴ s). Why not the trapezoidal rule
+/// (γ = ½, β = ¼), which conserves energy: the staggered coupling to the wheels
+/// (crate::vehicle::focus) feeds the contact modes at ωh ≈ 1–3 with a gain near one, and there
+/// the trapezoidal rule has no damping to spare. Why 0.7 and not 0.6 (the value up to release
+/// 0.1 of session 8, with the vehicles' step at 10⁻⁴ s): at the step of 2×10⁻⁴ s the contact
+/// mode sits at ωh ≈ 2.6, and with γ = 0.6 the staggering fed it back faster than it damped:
+/// the C80's wheels unloaded within a second even on smooth track. With 0.7 the level
+/// emergency braking gives the peaks of the 10⁻⁴ s step to the digits reported
+/// (resources/formations/combined_2x10kt.toml, beside `step`).
+pub const GAMMA: f64 = 0.7;
 pub const BETA: f64 = (GAMMA + 0.5) * (GAMMA + 0.5) / 4.0;
 
 /// Accumulates the mass, damping and stiffness entries of a structure with `n` degrees of
@@ -687,8 +692,10 @@ mod tests {
     }
 
     /// The scheme dissipates (γ > ½) but never adds energy: released from a static shape the
-    /// undamped chain's energy falls monotonically, and at ωh ≈ 0.05 by little (the damping
-    /// ratio (γ − ½) ωh / 2 ≈ 0.25 %: 12 % of the energy over 5 s).
+    /// undamped chain's energy falls monotonically, at the rate the damping ratio
+    /// ζ ≈ (γ − ½) ωh / 2 gives: a mode keeps exp(−2ζωt) = exp(−(γ − ½) ω² h t) of its energy,
+    /// so the chain keeps between what its faster (ω² = 85 s⁻²) and its slower mode
+    /// (ω² = 100/3 s⁻²) keep over 5 s (with γ = 0.7: 0.65 and 0.85).
     #[test]
     fn newmark_steps_never_add_energy_to_an_undamped_chain() {
         let mut s = chain().build(0.005);
@@ -705,7 +712,15 @@ mod tests {
             assert!(e <= last * (1.0 + 1e-12), "energy grew: {e} > {last}");
             last = e;
         }
-        assert!(last > 0.8 * e0 && last < e0, "{last} of {e0}");
+        // det(K − ω²M) = 6ω⁴ − 710ω² + 17000 with M = diag(2, 3).
+        let kept = |omega2: f64| (-(GAMMA - 0.5) * omega2 * 0.005 * 5.0).exp();
+        let ratio = last / e0;
+        assert!(
+            ratio > 0.99 * kept(85.0) && ratio < 1.01 * kept(100.0 / 3.0),
+            "kept {ratio} of the energy, expected {} to {}",
+            kept(85.0),
+            kept(100.0 / 3.0)
+        );
     }
 
     /// Seven damped masses on springs to ground, each braced to the next but one, for steps

@@ -805,7 +805,8 @@ pub struct ContactParams {
 
 impl ContactParams {
     /// μ = 0.3, steel, Zhai's spring for `tread` at the nominal wheel radius `radius` [m], and a
-    /// creep-speed floor of 2 m/s (stable with the RK4 wheelset at steps up to 10⁻⁴ s).
+    /// creep-speed floor of 3 m/s (stable with the RK4 wheelset at steps up to 2×10⁻⁴ s; at
+    /// 2 m/s, the floor up to session 8, the wagon's wheelsets needed 10⁻⁴ s).
     pub fn new(tread: Tread, radius: f64) -> Self {
         Self {
             friction: 0.3,
@@ -814,7 +815,7 @@ impl ContactParams {
                 Tread::Conical => HertzSpring::conical_tread(radius),
                 Tread::Worn => HertzSpring::worn_tread(radius),
             },
-            creep_speed_floor: 2.0,
+            creep_speed_floor: 3.0,
         }
     }
 }

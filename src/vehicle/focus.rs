@@ -6,7 +6,7 @@
 //! The longitudinal train (`crate::solver`) steps every vehicle at the coarse step (1 ms). A
 //! focused vehicle's longitudinal motion is that same degree of freedom: its car bodies have
 //! their x locked in the [`Multibody`], whose frame moves with the vehicle. After each coarse
-//! step the focus groups advance through it in fine RK4 steps (10⁻⁴ s) with the train's
+//! step the focus groups advance through it in fine RK4 steps (2×10⁻⁴ s) with the train's
 //! results for that step held: each vehicle's speed and acceleration (the frame's motion), its
 //! gradient and vertical curvature, its brake force (as axle torques at the wheelsets), and
 //! the longitudinal forces of the couplers at the group's ends and inside it. The 3D models
@@ -28,11 +28,12 @@
 //! window (consistent to 10⁻⁵ of the wheel loads: tests/focused_elastic.rs).
 //!
 //! Why this is stable: the rail's effective mass at the contact over one step is small
-//! (≈ 10 kg) against the Hertz stiffness (≈ 2×10⁹ N/m), so the contact mode sits at
-//! ω h ≈ 1.3. Lagged, it diverged within 0.2 s (even at standstill) with the trapezoidal
-//! rule; the series compliance makes the wheel see the rail's immediate give, and Newmark's
-//! γ = 0.6 damps what the staggering feeds back at ω h ≈ 1 (tests/focused_elastic.rs,
-//! named after the issue). The rails' lateral velocity enters the creepages, at the lateral
+//! (≈ 10 kg at 10⁻⁴ s) against the Hertz stiffness (≈ 2×10⁹ N/m), so the contact mode sits
+//! at ω h ≈ 1.3 (≈ 2.6 at the default step of 2×10⁻⁴ s). Lagged, it diverged within 0.2 s
+//! (even at standstill) with the trapezoidal rule; the series compliance makes the wheel see
+//! the rail's immediate give, and Newmark's γ = 0.7 damps what the staggering feeds back
+//! (tests/focused_elastic.rs, named after the issue; γ = 0.6 sufficed at 10⁻⁴ s, not at
+//! 2×10⁻⁴ s: crate::track::structure::GAMMA). The rails' lateral velocity enters the creepages, at the lateral
 //! system's last step; the creep damper f₂₂ cos²δ / V it makes between wheel and head (loop
 //! gain f₂₂ H/(V m) ≈ 40 against the head's ≈ 17 kg within the lateral step H) is taken
 //! implicitly by the window's lateral step, explicitly by the heavy wheelset

@@ -39,8 +39,10 @@
 //! semi-implicit Euler, first order with damping, stops at λh = 2.
 //! The creep damping grows as 1/V̄ at low speed, which is why the rolling speed has a floor, and
 //! the floor bounds the step: for the C80 wheelset on LM/CHN75 (f22 ≈ 1.5×10⁷ N per wheel on the
-//! tread) λ ≈ 2.7×10⁴ s⁻¹·(1 m/s)/v_floor, so the default floor of 2 m/s gives λh ≈ 1.3 at
-//! h = 10⁻⁴ s ([`Wheelset::creep_damping_rate`] measures it at any pose). A lower floor needs a
+//! tread) λ ≈ 2.7×10⁴ s⁻¹·(1 m/s)/v_floor, so the default floor of 3 m/s gives λh ≈ 1.8 at
+//! h = 2×10⁻⁴ s ([`Wheelset::creep_damping_rate`] measures it at any pose; in the assembled
+//! wagon, examples/wagon_stability.rs --fastest, the wheelsets' lateral mode at the floor has
+//! λ ≈ −1.1×10⁴ s⁻¹, |R(λh)| = 0.43; at a floor of 2 m/s it had −1.67×10⁴ s⁻¹, |R| = 2.2 > 1). A lower floor needs a
 //! proportionally smaller step; above it the creep law is Kalker's, unchanged. MODEL.md §9
 //! allows RK4 next to Zhai's two-step method; both are explicit.
 

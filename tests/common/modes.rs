@@ -18,9 +18,9 @@ pub struct Mode {
 
 const DOF: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
 
-/// The oscillatory modes of `mb` about its present state with frequencies in `band` [Hz], the
-/// least damped first.
-pub fn modes(mb: &mut Multibody, band: std::ops::Range<f64>) -> Vec<Mode> {
+/// The Jacobian of `mb`'s first-order equations of motion about its present state (positions
+/// then velocities of its free coordinates) and those coordinates as (body, dof).
+fn jacobian(mb: &mut Multibody) -> (DMatrix<f64>, Vec<(usize, usize)>) {
     let base = mb.state().clone();
     let dofs: Vec<(usize, usize)> = mb
         .bodies()
@@ -61,6 +61,44 @@ pub fn modes(mb: &mut Multibody, band: std::ops::Range<f64>) -> Vec<Mode> {
         }
     }
     mb.set_state(base);
+    (jacobian, dofs)
+}
+
+/// The five coordinates that dominate the eigenvector of `jacobian` at eigenvalue `l` (inverse
+/// iteration, shifted just off the eigenvalue), as (body name, dof name, size relative to the
+/// largest).
+fn shape(
+    mb: &Multibody,
+    jacobian: &DMatrix<f64>,
+    dofs: &[(usize, usize)],
+    l: Complex<f64>,
+) -> Vec<(String, &'static str, f64)> {
+    let n = dofs.len();
+    let complex = jacobian.map(|x| Complex::new(x, 0.0));
+    let shifted = &complex - DMatrix::<Complex<f64>>::identity(2 * n, 2 * n) * (l * 1.000001);
+    let lu = shifted.lu();
+    let mut x = DVector::<Complex<f64>>::from_element(2 * n, Complex::new(1.0, 0.0));
+    for _ in 0..3 {
+        x = lu.solve(&x).expect("shifted matrix invertible");
+        x /= Complex::new(x.norm(), 0.0);
+    }
+    let mut parts: Vec<(f64, usize)> = (0..n).map(|j| (x[j].norm(), j)).collect();
+    parts.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let top = parts[0].0;
+    parts
+        .iter()
+        .take(5)
+        .map(|&(m, j)| {
+            let (i, k) = dofs[j];
+            (mb.bodies()[i].name.clone(), DOF[k], m / top)
+        })
+        .collect()
+}
+
+/// The oscillatory modes of `mb` about its present state with frequencies in `band` [Hz], the
+/// least damped first.
+pub fn modes(mb: &mut Multibody, band: std::ops::Range<f64>) -> Vec<Mode> {
+    let (jacobian, dofs) = jacobian(mb);
     let two_pi = 2.0 * std::f64::consts::PI;
     let mut eigenvalues: Vec<Complex<f64>> = jacobian
         .complex_eigenvalues()
@@ -70,35 +108,48 @@ pub fn modes(mb: &mut Multibody, band: std::ops::Range<f64>) -> Vec<Mode> {
         .collect();
     let damping = |l: &Complex<f64>| -l.re / l.norm();
     eigenvalues.sort_by(|a, b| damping(a).total_cmp(&damping(b)));
-    let complex = jacobian.map(|x| Complex::new(x, 0.0));
     eigenvalues
         .iter()
-        .map(|l| {
-            // Inverse iteration for the mode shape, shifted just off the eigenvalue.
-            let shifted =
-                &complex - DMatrix::<Complex<f64>>::identity(2 * n, 2 * n) * (*l * 1.000001);
-            let lu = shifted.lu();
-            let mut x = DVector::<Complex<f64>>::from_element(2 * n, Complex::new(1.0, 0.0));
-            for _ in 0..3 {
-                x = lu.solve(&x).expect("shifted matrix invertible");
-                x /= Complex::new(x.norm(), 0.0);
-            }
-            let mut parts: Vec<(f64, usize)> = (0..n).map(|j| (x[j].norm(), j)).collect();
-            parts.sort_by(|a, b| b.0.total_cmp(&a.0));
-            let top = parts[0].0;
-            let shape = parts
-                .iter()
-                .take(5)
-                .map(|&(m, j)| {
-                    let (i, k) = dofs[j];
-                    (mb.bodies()[i].name.clone(), DOF[k], m / top)
-                })
-                .collect();
-            Mode {
-                frequency: l.im / two_pi,
-                damping_ratio: damping(l),
-                shape,
-            }
+        .map(|&l| Mode {
+            frequency: l.im / two_pi,
+            damping_ratio: damping(&l),
+            shape: shape(mb, &jacobian, &dofs, l),
         })
         .collect()
+}
+
+/// One eigenvalue of the linearized system with the coordinates that dominate it.
+#[derive(Debug, Clone)]
+pub struct Eigen {
+    pub value: Complex<f64>,
+    pub shape: Vec<(String, &'static str, f64)>,
+}
+
+/// The `count` eigenvalues of `mb` about its present state that limit an explicit step: those
+/// of largest |λ| (one of each complex pair), the largest first.
+pub fn fastest(mb: &mut Multibody, count: usize) -> Vec<Eigen> {
+    let (jacobian, dofs) = jacobian(mb);
+    let mut eigenvalues: Vec<Complex<f64>> = jacobian
+        .complex_eigenvalues()
+        .iter()
+        .copied()
+        .filter(|l| l.im >= 0.0)
+        .collect();
+    eigenvalues.sort_by(|a, b| b.norm().total_cmp(&a.norm()));
+    eigenvalues
+        .iter()
+        .take(count)
+        .map(|&l| Eigen {
+            value: l,
+            shape: shape(mb, &jacobian, &dofs, l),
+        })
+        .collect()
+}
+
+/// |R(λh)| of the classical RK4 step, R(z) = 1 + z + z²/2 + z³/6 + z⁴/24: above 1 the step
+/// amplifies the mode whatever its physical damping.
+pub fn rk4_amplification(l: Complex<f64>, h: f64) -> f64 {
+    let z = l * h;
+    let one = Complex::new(1.0, 0.0);
+    (one + z * (one + z * (one / 2.0 + z * (one / 6.0 + z / 24.0)))).norm()
 }
