@@ -167,8 +167,9 @@ fn the_irregularity_scale_reaches_the_contacts() {
 /// (src/track/window.rs, "Creep damping"): the middle locomotive alone over the class-6
 /// irregularities on the elastic track for 5 s, with the lateral system at 4 × the vehicles'
 /// step (the default) and at their step, gives the same largest Q/P within 0.005 and ΔP/P̄
-/// within 0.01 (measured: 0.104 / 0.102 and 0.143 / 0.142; over 10 s 0.216, 0.227, 0.233 at
-/// H = 4, 2, 1 × 10⁻⁴ s).
+/// within 0.01 (measured with the vehicles' step of 2×10⁻⁴ s, H = 8 and 2 × 10⁻⁴ s: Q/P 0.1023 /
+/// 0.1033, ΔP/P̄ 0.1412 / 0.1418; at the step of 10⁻⁴ s until session 8: 0.104 / 0.102 and
+/// 0.143 / 0.142, and over 10 s 0.216, 0.227, 0.233 at H = 4, 2, 1 × 10⁻⁴ s).
 #[test]
 fn the_rails_lateral_velocity_in_the_creepages_converges_in_the_lateral_step() {
     let run = |ratio: usize| {
@@ -193,7 +194,9 @@ fn the_rails_lateral_velocity_in_the_creepages_converges_in_the_lateral_step() {
     };
     let (qp, dpp) = run(4);
     let (qp_1, dpp_1) = run(1);
-    println!("Q/P {qp:.4} / {qp_1:.4}, ΔP/P̄ {dpp:.4} / {dpp_1:.4} at H = 4 / 1 × 10⁻⁴ s");
+    println!(
+        "Q/P {qp:.4} / {qp_1:.4}, ΔP/P̄ {dpp:.4} / {dpp_1:.4} at H = 4 / 1 × the vehicles' step"
+    );
     assert!(qp > 0.05, "the irregularities load the wheels: Q/P {qp:.3}");
     assert!((qp - qp_1).abs() < 0.005, "Q/P {qp:.4} against {qp_1:.4}");
     assert!(
