@@ -31,8 +31,8 @@ use std::collections::BTreeMap;
 /// damping ratio ≈ (γ − ½) ωh / 2, 1.3 % at 100 Hz and 2×10⁻⁴ s). Why not the trapezoidal rule
 /// (γ = ½, β = ¼), which conserves energy: the staggered coupling to the wheels
 /// (crate::vehicle::focus) feeds the contact modes at ωh ≈ 1–3 with a gain near one, and there
-/// the trapezoidal rule has no damping to spare. Why 0.7 and not 0.6 (the value up to release
-/// 0.1 of session 8, with the vehicles' step at 10⁻⁴ s): at the step of 2×10⁻⁴ s the contact
+/// the trapezoidal rule has no damping to spare. Why 0.7 and not 0.6 (the value until
+/// session 8, with the vehicles' step at 10⁻⁴ s): at the step of 2×10⁻⁴ s the contact
 /// mode sits at ωh ≈ 2.6, and with γ = 0.6 the staggering fed it back faster than it damped:
 /// the C80's wheels unloaded within a second even on smooth track. With 0.7 the level
 /// emergency braking gives the peaks of the 10⁻⁴ s step to the digits reported

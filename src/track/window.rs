@@ -42,20 +42,22 @@
 //! (six rail dofs per node against two per rail vertically), steps at a multiple of that step
 //! (`lateral_step_ratio` of the track table, 4 by default) under the mean of the loads in
 //! between, its displacements extrapolated with its velocities meanwhile. Why that is safe:
-//! the lateral track's own modes that braking excites are below 100 Hz (ωh ≤ 0.25 at
-//! 4×10⁻⁴ s, a period error (ωh)²/12 ≤ 0.5 %), and the one stiff coupling to the wheels, the
-//! creep damper, is implicit in the lateral step (next section).
+//! the lateral track's own modes that braking excites are below 100 Hz (ωh ≤ 0.5 at
+//! 8×10⁻⁴ s, 4 × the default vehicles' step of 2×10⁻⁴ s: a period error (ωh)²/12 ≤ 2 %), and
+//! the one stiff coupling to the wheels, the creep damper, is implicit in the lateral step
+//! (next section). Measured: the locomotive over class-6 irregularities gives the same largest
+//! Q/P and ΔP/P̄ within 0.001 at H = 8 and 2 × 10⁻⁴ s (tests/focused_elastic.rs).
 //!
 //! # Creep damping
 //!
 //! The heads' lateral velocity enters the wheels' creepages, so each wheel's lateral force
 //! holds a damper c = f₂₂ cos²δ / V (saturation included) between wheel and head: 1.6×10⁶
-//! N s/m at 10 m/s against a head whose effective mass within the lateral step H = 4×10⁻⁴ s
+//! N s/m at 10 m/s against a head whose effective mass within a lateral step H = 4×10⁻⁴ s
 //! is ≈ 17 kg. Explicit, that loop has a gain c H / m ≈ 40 and diverges; so each load carries its c and the head velocity its
 //! force was computed with (u_seen, the head's velocity at the last lateral step), and the
 //! lateral step applies Q + c (u_seen − u_new), u_new the head's velocity at the step's end:
 //! the damper implicit on the light side, explicit on the heavy wheelset's (c h / m_wheelset
-//! ≈ 0.1). With the head mobility m = γ H φᵀ S⁻¹ φ (φ the head's shape at the load,
+//! ≈ 0.3 at h = 2×10⁻⁴ s). With the head mobility m = γ H φᵀ S⁻¹ φ (φ the head's shape at the load,
 //! tabulated over a bay), u_new = u_free + m λ for a correction λ at the load alone, so
 //! λ = c (u_seen − u_free) / (1 + c m); the corrections of all loads are then added to the step
 //! by superposition (one more solve). Between wheels the mobility's cross terms are

@@ -33,16 +33,18 @@
 //! (even at standstill) with the trapezoidal rule; the series compliance makes the wheel see
 //! the rail's immediate give, and Newmark's γ = 0.7 damps what the staggering feeds back
 //! (tests/focused_elastic.rs, named after the issue; γ = 0.6 sufficed at 10⁻⁴ s, not at
-//! 2×10⁻⁴ s: crate::track::structure::GAMMA). The rails' lateral velocity enters the creepages, at the lateral
-//! system's last step; the creep damper f₂₂ cos²δ / V it makes between wheel and head (loop
-//! gain f₂₂ H/(V m) ≈ 40 against the head's ≈ 17 kg within the lateral step H) is taken
-//! implicitly by the window's lateral step, explicitly by the heavy wheelset
-//! (crate::track::window, "Creep damping"; tried and not kept in session 5: explicit, 3.4 %
-//! of noise on the wheel loads of a smooth 10 m/s cruise; implicit at the contact, in series
-//! with the head's mobility, not convergent in H). The smooth cruise's largest wheel-load
-//! difference from the rigid track is 0.31 % with it (0.32 % without); the locomotive over
-//! class-6 irregularities converges in H (over 10 s, largest ΔP/P̄ 0.216, 0.227, 0.233 at
-//! H = 4, 2, 1 × 10⁻⁴ s; Q/P 0.144, 0.147, 0.148; without the heads' velocity 0.254 and 0.144).
+//! 2×10⁻⁴ s: crate::track::structure::GAMMA). The rails' lateral velocity enters the
+//! creepages, at the lateral system's last step; the creep damper f₂₂ cos²δ / V it makes
+//! between wheel and head (loop gain f₂₂ H/(V m) ≈ 40 against the head's ≈ 17 kg within the
+//! lateral step H) is taken implicitly by the window's lateral step, explicitly by the heavy
+//! wheelset (crate::track::window, "Creep damping"; tried and not kept in session 5:
+//! explicit, 3.4 % of noise on the wheel loads of a smooth 10 m/s cruise; implicit at the
+//! contact, in series with the head's mobility, not convergent in H). The smooth cruise's
+//! largest wheel-load difference from the rigid track is 0.29 % with it (0.31 % at the step
+//! of 10⁻⁴ s, 0.32 % without); the locomotive over class-6 irregularities converges in H
+//! (with the vehicles' step of 10⁻⁴ s, over 10 s, largest ΔP/P̄ 0.216, 0.227, 0.233 at
+//! H = 4, 2, 1 × 10⁻⁴ s; Q/P 0.144, 0.147, 0.148; without the heads' velocity 0.254 and 0.144;
+//! at 2×10⁻⁴ s, over 5 s, Q/P 0.1023 / 0.1033 and ΔP/P̄ 0.1412 / 0.1418 at H = 8 / 2 × 10⁻⁴ s).
 //! The centre line follows the mean of the two heads and the gauge their spread, through the
 //! contact tables' gauge grid (`[focus.rails] gauge_widenings`).
 //!
