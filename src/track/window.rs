@@ -53,14 +53,15 @@
 //! The heads' lateral velocity enters the wheels' creepages, so each wheel's lateral force
 //! holds a damper c = f₂₂ cos²δ / V (saturation included) between wheel and head: 1.6×10⁶
 //! N s/m at 10 m/s against a head whose effective mass within a lateral step H = 4×10⁻⁴ s
-//! is ≈ 17 kg. Explicit, that loop has a gain c H / m ≈ 40 and diverges; so each load carries its c and the head velocity its
-//! force was computed with (u_seen, the head's velocity at the last lateral step), and the
-//! lateral step applies Q + c (u_seen − u_new), u_new the head's velocity at the step's end:
-//! the damper implicit on the light side, explicit on the heavy wheelset's (c h / m_wheelset
-//! ≈ 0.3 at h = 2×10⁻⁴ s). With the head mobility m = γ H φᵀ S⁻¹ φ (φ the head's shape at the load,
-//! tabulated over a bay), u_new = u_free + m λ for a correction λ at the load alone, so
-//! λ = c (u_seen − u_free) / (1 + c m); the corrections of all loads are then added to the step
-//! by superposition (one more solve). Between wheels the mobility's cross terms are
+//! is ≈ 17 kg. Explicit, that loop has a gain c H / m ≈ 40 and diverges; so each load carries
+//! its c and the head velocity its force was computed with (u_seen, the head's velocity at the
+//! last lateral step), and the lateral step applies Q + c (u_seen − u_new), u_new the head's
+//! velocity at the step's end: the damper implicit on the light side, explicit on the heavy
+//! wheelset's (c h / m_wheelset ≈ 0.3 at h = 2×10⁻⁴ s). With the head mobility
+//! m = γ H φᵀ S⁻¹ φ (φ the head's shape at the load, tabulated over a bay),
+//! u_new = u_free + m λ for a correction λ at the load alone, so λ = c (u_seen − u_free) /
+//! (1 + c m); the corrections of all loads are then added to the step by superposition (one
+//! more solve). Between wheels the mobility's cross terms are
 //! neglected in λ (a head's response 1.8 m away, the next wheelset, is < 10⁻³ of its own at
 //! this step; the final solve takes them): the coupling stays stable however large c is, and
 //! becomes the exact implicit damper for one load.
