@@ -5,6 +5,7 @@ mod common;
 
 use common::*;
 use heavy_haul_train::vehicle::focus::{WHEELSET_OUTPUTS, WHEEL_OUTPUTS};
+use heavy_haul_train::Model;
 
 /// What the run recorded for the couplers and wheels of interest.
 struct Peaks {
@@ -20,12 +21,19 @@ struct Peaks {
     max_qp_at: [u64; 2],
     /// Largest car-body lateral acceleration of the locomotive's front section [m/s²].
     loco_body_ay: f64,
+    /// The train's largest ΔP/P̄ over the run.
+    max_dpp: f64,
 }
 
 fn run_level_slow_wave(until: f64) -> Peaks {
-    let mut m = default_model_3d();
+    run_level(default_model_3d(), 70.0, until)
+}
+
+/// `m` (the default focused vehicles) in emergency braking on level track with the brake wave
+/// `wave` [m/s], until `until` [s] or standstill.
+fn run_level(mut m: Model, wave: f64, until: f64) -> Peaks {
     let brake = SyntheticBrake {
-        wave_speed: 70.0,
+        wave_speed: wave,
         ..Default::default()
     };
     let mut p = Peaks {
@@ -39,6 +47,7 @@ fn run_level_slow_wave(until: f64) -> Peaks {
         far_h: 0.0,
         max_qp_at: [0; 2],
         loco_body_ay: 0.0,
+        max_dpp: 0.0,
     };
     let f = m.focus().unwrap().clone();
     // Flat wheel outputs: focus order 107, 106, 108, 169; N values per wheelset, the right
@@ -73,6 +82,7 @@ fn run_level_slow_wave(until: f64) -> Peaks {
         }
     });
     p.max_qp_at = m.data().focus.max_qp_at;
+    p.max_dpp = m.data().focus.max_dpp;
     p
 }
 
@@ -155,4 +165,54 @@ fn static_wheel_loads_of_the_focused_vehicles_sum_to_their_weights() {
             );
         }
     }
+}
+
+/// Named after the issue whose speed it pins (issue 4): the 3D step of the default formation,
+/// 2×10⁻⁴ s, has converged. The level emergency braking (brake wave 250 m/s) on the elastic
+/// track over its first 30 s, with the default focused vehicles at that step and at half of
+/// it, gives the middle locomotive's coupler swing, Q/P and H and the far wagon's Q/P within
+/// 3 % of each other, and the train's largest ΔP/P̄ too. With the wedge friction smoothed below
+/// 0.01 m/s and γ = 0.6 (the settings up to session 8) the larger step moved these peaks by
+/// 8–12 % on the rigid track, and unloaded the wagons' wheels on the elastic track.
+#[test]
+fn issue_4_the_3d_step_has_converged_on_the_level_braking_run() {
+    let run = |m: Model| {
+        let mut m = m;
+        m.set_track_elastic(true);
+        let p = run_level(m, 250.0, 30.0);
+        eprintln!(
+            "loco swing {:.4}°, Q/P {:.4}, H {:.2} kN; far wagon Q/P {:.4}",
+            p.loco_swing.to_degrees(),
+            p.loco_qp,
+            p.loco_h / 1e3,
+            p.far_qp
+        );
+        p
+    };
+    let step = default_model_3d().focus().unwrap().step;
+    let fine = default_with_focus_edited(
+        &[107, 106, 108, 169],
+        "formations/combined_2x10kt.toml",
+        |t| {
+            let line = t.lines().find(|l| l.starts_with("step = ")).unwrap();
+            t.replace(line, &format!("step = {:e}", 0.5 * step))
+        },
+    );
+    assert!((fine.focus().unwrap().step - 0.5 * step).abs() < 1e-12);
+    let (coarse, fine) = (run(default_model_3d()), run(fine));
+    let close = |name: &str, a: f64, b: f64| {
+        assert!(
+            (a - b).abs() <= 0.03 * b.abs(),
+            "{name}: {a} at {step} s against {b} at half the step"
+        );
+    };
+    close(
+        "locomotive coupler swing",
+        coarse.loco_swing,
+        fine.loco_swing,
+    );
+    close("locomotive Q/P", coarse.loco_qp, fine.loco_qp);
+    close("locomotive H", coarse.loco_h, fine.loco_h);
+    close("far wagon Q/P", coarse.far_qp, fine.far_qp);
+    close("largest ΔP/P̄", coarse.max_dpp, fine.max_dpp);
 }
