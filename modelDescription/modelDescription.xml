@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table of heavy_haul_train (src/variables.rs) for one formation; do not edit by hand -->
-<fmiModelDescription fmiVersion="2.0" modelName="HeavyHaulTrain" guid="{75a85861-a2e3-40f7-b6a0-60f3ec834146}" description="Combined 2x10^4 t train: HXD1 + 105 C80 (loaded) + HXD1 + 105 C80 (loaded)" version="0.1.0" license="MIT" generationTool="heavy_haul_train 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HeavyHaulTrain" guid="{9df526ed-756c-6d2b-80bb-c107f7ac32e6}" description="Combined 2x10^4 t train: HXD1 + 105 C80 (loaded) + HXD1 + 105 C80 (loaded)" version="0.1.0" license="MIT" generationTool="heavy_haul_train 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HeavyHaulTrain" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -16192,2853 +16192,2853 @@
       <Unknown index="3322" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="455"/>
-      <Unknown index="456"/>
-      <Unknown index="457"/>
-      <Unknown index="458"/>
-      <Unknown index="459"/>
-      <Unknown index="460"/>
-      <Unknown index="461"/>
-      <Unknown index="462"/>
-      <Unknown index="463"/>
-      <Unknown index="464"/>
-      <Unknown index="465"/>
-      <Unknown index="466"/>
-      <Unknown index="467"/>
-      <Unknown index="468"/>
-      <Unknown index="469"/>
-      <Unknown index="470"/>
-      <Unknown index="471"/>
-      <Unknown index="472"/>
-      <Unknown index="473"/>
-      <Unknown index="474"/>
-      <Unknown index="475"/>
-      <Unknown index="476"/>
-      <Unknown index="477"/>
-      <Unknown index="478"/>
-      <Unknown index="479"/>
-      <Unknown index="480"/>
-      <Unknown index="481"/>
-      <Unknown index="482"/>
-      <Unknown index="483"/>
-      <Unknown index="484"/>
-      <Unknown index="485"/>
-      <Unknown index="486"/>
-      <Unknown index="487"/>
-      <Unknown index="488"/>
-      <Unknown index="489"/>
-      <Unknown index="490"/>
-      <Unknown index="491"/>
-      <Unknown index="492"/>
-      <Unknown index="493"/>
-      <Unknown index="494"/>
-      <Unknown index="495"/>
-      <Unknown index="496"/>
-      <Unknown index="497"/>
-      <Unknown index="498"/>
-      <Unknown index="499"/>
-      <Unknown index="500"/>
-      <Unknown index="501"/>
-      <Unknown index="502"/>
-      <Unknown index="503"/>
-      <Unknown index="504"/>
-      <Unknown index="505"/>
-      <Unknown index="506"/>
-      <Unknown index="507"/>
-      <Unknown index="508"/>
-      <Unknown index="509"/>
-      <Unknown index="510"/>
-      <Unknown index="511"/>
-      <Unknown index="512"/>
-      <Unknown index="513"/>
-      <Unknown index="514"/>
-      <Unknown index="515"/>
-      <Unknown index="516"/>
-      <Unknown index="517"/>
-      <Unknown index="518"/>
-      <Unknown index="519"/>
-      <Unknown index="520"/>
-      <Unknown index="521"/>
-      <Unknown index="522"/>
-      <Unknown index="523"/>
-      <Unknown index="524"/>
-      <Unknown index="525"/>
-      <Unknown index="526"/>
-      <Unknown index="527"/>
-      <Unknown index="528"/>
-      <Unknown index="529"/>
-      <Unknown index="530"/>
-      <Unknown index="531"/>
-      <Unknown index="532"/>
-      <Unknown index="533"/>
-      <Unknown index="534"/>
-      <Unknown index="535"/>
-      <Unknown index="536"/>
-      <Unknown index="537"/>
-      <Unknown index="538"/>
-      <Unknown index="539"/>
-      <Unknown index="540"/>
-      <Unknown index="541"/>
-      <Unknown index="542"/>
-      <Unknown index="543"/>
-      <Unknown index="544"/>
-      <Unknown index="545"/>
-      <Unknown index="546"/>
-      <Unknown index="547"/>
-      <Unknown index="548"/>
-      <Unknown index="549"/>
-      <Unknown index="550"/>
-      <Unknown index="551"/>
-      <Unknown index="552"/>
-      <Unknown index="553"/>
-      <Unknown index="554"/>
-      <Unknown index="555"/>
-      <Unknown index="556"/>
-      <Unknown index="557"/>
-      <Unknown index="558"/>
-      <Unknown index="559"/>
-      <Unknown index="560"/>
-      <Unknown index="561"/>
-      <Unknown index="562"/>
-      <Unknown index="563"/>
-      <Unknown index="564"/>
-      <Unknown index="565"/>
-      <Unknown index="566"/>
-      <Unknown index="567"/>
-      <Unknown index="568"/>
-      <Unknown index="569"/>
-      <Unknown index="570"/>
-      <Unknown index="571"/>
-      <Unknown index="572"/>
-      <Unknown index="573"/>
-      <Unknown index="574"/>
-      <Unknown index="575"/>
-      <Unknown index="576"/>
-      <Unknown index="577"/>
-      <Unknown index="578"/>
-      <Unknown index="579"/>
-      <Unknown index="580"/>
-      <Unknown index="581"/>
-      <Unknown index="582"/>
-      <Unknown index="583"/>
-      <Unknown index="584"/>
-      <Unknown index="585"/>
-      <Unknown index="586"/>
-      <Unknown index="587"/>
-      <Unknown index="588"/>
-      <Unknown index="589"/>
-      <Unknown index="590"/>
-      <Unknown index="591"/>
-      <Unknown index="592"/>
-      <Unknown index="593"/>
-      <Unknown index="594"/>
-      <Unknown index="595"/>
-      <Unknown index="596"/>
-      <Unknown index="597"/>
-      <Unknown index="598"/>
-      <Unknown index="599"/>
-      <Unknown index="600"/>
-      <Unknown index="601"/>
-      <Unknown index="602"/>
-      <Unknown index="603"/>
-      <Unknown index="604"/>
-      <Unknown index="605"/>
-      <Unknown index="606"/>
-      <Unknown index="607"/>
-      <Unknown index="608"/>
-      <Unknown index="609"/>
-      <Unknown index="610"/>
-      <Unknown index="611"/>
-      <Unknown index="612"/>
-      <Unknown index="613"/>
-      <Unknown index="614"/>
-      <Unknown index="615"/>
-      <Unknown index="616"/>
-      <Unknown index="617"/>
-      <Unknown index="618"/>
-      <Unknown index="619"/>
-      <Unknown index="620"/>
-      <Unknown index="621"/>
-      <Unknown index="622"/>
-      <Unknown index="623"/>
-      <Unknown index="624"/>
-      <Unknown index="625"/>
-      <Unknown index="626"/>
-      <Unknown index="627"/>
-      <Unknown index="628"/>
-      <Unknown index="629"/>
-      <Unknown index="630"/>
-      <Unknown index="631"/>
-      <Unknown index="632"/>
-      <Unknown index="633"/>
-      <Unknown index="634"/>
-      <Unknown index="635"/>
-      <Unknown index="636"/>
-      <Unknown index="637"/>
-      <Unknown index="638"/>
-      <Unknown index="639"/>
-      <Unknown index="640"/>
-      <Unknown index="641"/>
-      <Unknown index="642"/>
-      <Unknown index="643"/>
-      <Unknown index="644"/>
-      <Unknown index="645"/>
-      <Unknown index="646"/>
-      <Unknown index="647"/>
-      <Unknown index="648"/>
-      <Unknown index="649"/>
-      <Unknown index="650"/>
-      <Unknown index="651"/>
-      <Unknown index="652"/>
-      <Unknown index="653"/>
-      <Unknown index="654"/>
-      <Unknown index="655"/>
-      <Unknown index="656"/>
-      <Unknown index="657"/>
-      <Unknown index="658"/>
-      <Unknown index="659"/>
-      <Unknown index="660"/>
-      <Unknown index="661"/>
-      <Unknown index="662"/>
-      <Unknown index="663"/>
-      <Unknown index="664"/>
-      <Unknown index="665"/>
-      <Unknown index="666"/>
-      <Unknown index="667"/>
-      <Unknown index="668"/>
-      <Unknown index="669"/>
-      <Unknown index="670"/>
-      <Unknown index="671"/>
-      <Unknown index="672"/>
-      <Unknown index="673"/>
-      <Unknown index="674"/>
-      <Unknown index="675"/>
-      <Unknown index="676"/>
-      <Unknown index="677"/>
-      <Unknown index="678"/>
-      <Unknown index="679"/>
-      <Unknown index="680"/>
-      <Unknown index="681"/>
-      <Unknown index="682"/>
-      <Unknown index="683"/>
-      <Unknown index="684"/>
-      <Unknown index="685"/>
-      <Unknown index="686"/>
-      <Unknown index="687"/>
-      <Unknown index="688"/>
-      <Unknown index="689"/>
-      <Unknown index="690"/>
-      <Unknown index="691"/>
-      <Unknown index="692"/>
-      <Unknown index="693"/>
-      <Unknown index="694"/>
-      <Unknown index="695"/>
-      <Unknown index="696"/>
-      <Unknown index="697"/>
-      <Unknown index="698"/>
-      <Unknown index="699"/>
-      <Unknown index="700"/>
-      <Unknown index="701"/>
-      <Unknown index="702"/>
-      <Unknown index="703"/>
-      <Unknown index="704"/>
-      <Unknown index="705"/>
-      <Unknown index="706"/>
-      <Unknown index="707"/>
-      <Unknown index="708"/>
-      <Unknown index="709"/>
-      <Unknown index="710"/>
-      <Unknown index="711"/>
-      <Unknown index="712"/>
-      <Unknown index="713"/>
-      <Unknown index="714"/>
-      <Unknown index="715"/>
-      <Unknown index="716"/>
-      <Unknown index="717"/>
-      <Unknown index="718"/>
-      <Unknown index="719"/>
-      <Unknown index="720"/>
-      <Unknown index="721"/>
-      <Unknown index="722"/>
-      <Unknown index="723"/>
-      <Unknown index="724"/>
-      <Unknown index="725"/>
-      <Unknown index="726"/>
-      <Unknown index="727"/>
-      <Unknown index="728"/>
-      <Unknown index="729"/>
-      <Unknown index="730"/>
-      <Unknown index="731"/>
-      <Unknown index="732"/>
-      <Unknown index="733"/>
-      <Unknown index="734"/>
-      <Unknown index="735"/>
-      <Unknown index="736"/>
-      <Unknown index="737"/>
-      <Unknown index="738"/>
-      <Unknown index="739"/>
-      <Unknown index="740"/>
-      <Unknown index="741"/>
-      <Unknown index="742"/>
-      <Unknown index="743"/>
-      <Unknown index="744"/>
-      <Unknown index="745"/>
-      <Unknown index="746"/>
-      <Unknown index="747"/>
-      <Unknown index="748"/>
-      <Unknown index="749"/>
-      <Unknown index="750"/>
-      <Unknown index="751"/>
-      <Unknown index="752"/>
-      <Unknown index="753"/>
-      <Unknown index="754"/>
-      <Unknown index="755"/>
-      <Unknown index="756"/>
-      <Unknown index="757"/>
-      <Unknown index="758"/>
-      <Unknown index="759"/>
-      <Unknown index="760"/>
-      <Unknown index="761"/>
-      <Unknown index="762"/>
-      <Unknown index="763"/>
-      <Unknown index="764"/>
-      <Unknown index="765"/>
-      <Unknown index="766"/>
-      <Unknown index="767"/>
-      <Unknown index="768"/>
-      <Unknown index="769"/>
-      <Unknown index="770"/>
-      <Unknown index="771"/>
-      <Unknown index="772"/>
-      <Unknown index="773"/>
-      <Unknown index="774"/>
-      <Unknown index="775"/>
-      <Unknown index="776"/>
-      <Unknown index="777"/>
-      <Unknown index="778"/>
-      <Unknown index="779"/>
-      <Unknown index="780"/>
-      <Unknown index="781"/>
-      <Unknown index="782"/>
-      <Unknown index="783"/>
-      <Unknown index="784"/>
-      <Unknown index="785"/>
-      <Unknown index="786"/>
-      <Unknown index="787"/>
-      <Unknown index="788"/>
-      <Unknown index="789"/>
-      <Unknown index="790"/>
-      <Unknown index="791"/>
-      <Unknown index="792"/>
-      <Unknown index="793"/>
-      <Unknown index="794"/>
-      <Unknown index="795"/>
-      <Unknown index="796"/>
-      <Unknown index="797"/>
-      <Unknown index="798"/>
-      <Unknown index="799"/>
-      <Unknown index="800"/>
-      <Unknown index="801"/>
-      <Unknown index="802"/>
-      <Unknown index="803"/>
-      <Unknown index="804"/>
-      <Unknown index="805"/>
-      <Unknown index="806"/>
-      <Unknown index="807"/>
-      <Unknown index="808"/>
-      <Unknown index="809"/>
-      <Unknown index="810"/>
-      <Unknown index="811"/>
-      <Unknown index="812"/>
-      <Unknown index="813"/>
-      <Unknown index="814"/>
-      <Unknown index="815"/>
-      <Unknown index="816"/>
-      <Unknown index="817"/>
-      <Unknown index="818"/>
-      <Unknown index="819"/>
-      <Unknown index="820"/>
-      <Unknown index="821"/>
-      <Unknown index="822"/>
-      <Unknown index="823"/>
-      <Unknown index="824"/>
-      <Unknown index="825"/>
-      <Unknown index="826"/>
-      <Unknown index="827"/>
-      <Unknown index="828"/>
-      <Unknown index="829"/>
-      <Unknown index="830"/>
-      <Unknown index="831"/>
-      <Unknown index="832"/>
-      <Unknown index="833"/>
-      <Unknown index="834"/>
-      <Unknown index="835"/>
-      <Unknown index="836"/>
-      <Unknown index="837"/>
-      <Unknown index="838"/>
-      <Unknown index="839"/>
-      <Unknown index="840"/>
-      <Unknown index="841"/>
-      <Unknown index="842"/>
-      <Unknown index="843"/>
-      <Unknown index="844"/>
-      <Unknown index="845"/>
-      <Unknown index="846"/>
-      <Unknown index="847"/>
-      <Unknown index="848"/>
-      <Unknown index="849"/>
-      <Unknown index="850"/>
-      <Unknown index="851"/>
-      <Unknown index="852"/>
-      <Unknown index="853"/>
-      <Unknown index="854"/>
-      <Unknown index="855"/>
-      <Unknown index="856"/>
-      <Unknown index="857"/>
-      <Unknown index="858"/>
-      <Unknown index="859"/>
-      <Unknown index="860"/>
-      <Unknown index="861"/>
-      <Unknown index="862"/>
-      <Unknown index="863"/>
-      <Unknown index="864"/>
-      <Unknown index="865"/>
-      <Unknown index="866"/>
-      <Unknown index="867"/>
-      <Unknown index="868"/>
-      <Unknown index="869"/>
-      <Unknown index="870"/>
-      <Unknown index="871"/>
-      <Unknown index="872"/>
-      <Unknown index="873"/>
-      <Unknown index="874"/>
-      <Unknown index="875"/>
-      <Unknown index="876"/>
-      <Unknown index="877"/>
-      <Unknown index="878"/>
-      <Unknown index="879"/>
-      <Unknown index="880"/>
-      <Unknown index="881"/>
-      <Unknown index="882"/>
-      <Unknown index="883"/>
-      <Unknown index="884"/>
-      <Unknown index="885"/>
-      <Unknown index="886"/>
-      <Unknown index="887"/>
-      <Unknown index="888"/>
-      <Unknown index="889"/>
-      <Unknown index="890"/>
-      <Unknown index="891"/>
-      <Unknown index="892"/>
-      <Unknown index="893"/>
-      <Unknown index="894"/>
-      <Unknown index="895"/>
-      <Unknown index="896"/>
-      <Unknown index="897"/>
-      <Unknown index="898"/>
-      <Unknown index="899"/>
-      <Unknown index="900"/>
-      <Unknown index="901"/>
-      <Unknown index="902"/>
-      <Unknown index="903"/>
-      <Unknown index="904"/>
-      <Unknown index="905"/>
-      <Unknown index="906"/>
-      <Unknown index="907"/>
-      <Unknown index="908"/>
-      <Unknown index="909"/>
-      <Unknown index="910"/>
-      <Unknown index="911"/>
-      <Unknown index="912"/>
-      <Unknown index="913"/>
-      <Unknown index="914"/>
-      <Unknown index="915"/>
-      <Unknown index="916"/>
-      <Unknown index="917"/>
-      <Unknown index="918"/>
-      <Unknown index="919"/>
-      <Unknown index="920"/>
-      <Unknown index="921"/>
-      <Unknown index="922"/>
-      <Unknown index="923"/>
-      <Unknown index="924"/>
-      <Unknown index="925"/>
-      <Unknown index="926"/>
-      <Unknown index="927"/>
-      <Unknown index="928"/>
-      <Unknown index="929"/>
-      <Unknown index="930"/>
-      <Unknown index="931"/>
-      <Unknown index="932"/>
-      <Unknown index="933"/>
-      <Unknown index="934"/>
-      <Unknown index="935"/>
-      <Unknown index="936"/>
-      <Unknown index="937"/>
-      <Unknown index="938"/>
-      <Unknown index="939"/>
-      <Unknown index="940"/>
-      <Unknown index="941"/>
-      <Unknown index="942"/>
-      <Unknown index="943"/>
-      <Unknown index="944"/>
-      <Unknown index="945"/>
-      <Unknown index="946"/>
-      <Unknown index="947"/>
-      <Unknown index="948"/>
-      <Unknown index="949"/>
-      <Unknown index="950"/>
-      <Unknown index="951"/>
-      <Unknown index="952"/>
-      <Unknown index="953"/>
-      <Unknown index="954"/>
-      <Unknown index="955"/>
-      <Unknown index="956"/>
-      <Unknown index="957"/>
-      <Unknown index="958"/>
-      <Unknown index="959"/>
-      <Unknown index="960"/>
-      <Unknown index="961"/>
-      <Unknown index="962"/>
-      <Unknown index="963"/>
-      <Unknown index="964"/>
-      <Unknown index="965"/>
-      <Unknown index="966"/>
-      <Unknown index="967"/>
-      <Unknown index="968"/>
-      <Unknown index="969"/>
-      <Unknown index="970"/>
-      <Unknown index="971"/>
-      <Unknown index="972"/>
-      <Unknown index="973"/>
-      <Unknown index="974"/>
-      <Unknown index="975"/>
-      <Unknown index="976"/>
-      <Unknown index="977"/>
-      <Unknown index="978"/>
-      <Unknown index="979"/>
-      <Unknown index="980"/>
-      <Unknown index="981"/>
-      <Unknown index="982"/>
-      <Unknown index="983"/>
-      <Unknown index="984"/>
-      <Unknown index="985"/>
-      <Unknown index="986"/>
-      <Unknown index="987"/>
-      <Unknown index="988"/>
-      <Unknown index="989"/>
-      <Unknown index="990"/>
-      <Unknown index="991"/>
-      <Unknown index="992"/>
-      <Unknown index="993"/>
-      <Unknown index="994"/>
-      <Unknown index="995"/>
-      <Unknown index="996"/>
-      <Unknown index="997"/>
-      <Unknown index="998"/>
-      <Unknown index="999"/>
-      <Unknown index="1000"/>
-      <Unknown index="1001"/>
-      <Unknown index="1002"/>
-      <Unknown index="1003"/>
-      <Unknown index="1004"/>
-      <Unknown index="1005"/>
-      <Unknown index="1006"/>
-      <Unknown index="1007"/>
-      <Unknown index="1008"/>
-      <Unknown index="1009"/>
-      <Unknown index="1010"/>
-      <Unknown index="1011"/>
-      <Unknown index="1012"/>
-      <Unknown index="1013"/>
-      <Unknown index="1014"/>
-      <Unknown index="1015"/>
-      <Unknown index="1016"/>
-      <Unknown index="1017"/>
-      <Unknown index="1018"/>
-      <Unknown index="1019"/>
-      <Unknown index="1020"/>
-      <Unknown index="1021"/>
-      <Unknown index="1022"/>
-      <Unknown index="1023"/>
-      <Unknown index="1024"/>
-      <Unknown index="1025"/>
-      <Unknown index="1026"/>
-      <Unknown index="1027"/>
-      <Unknown index="1028"/>
-      <Unknown index="1029"/>
-      <Unknown index="1030"/>
-      <Unknown index="1031"/>
-      <Unknown index="1032"/>
-      <Unknown index="1033"/>
-      <Unknown index="1034"/>
-      <Unknown index="1035"/>
-      <Unknown index="1036"/>
-      <Unknown index="1037"/>
-      <Unknown index="1038"/>
-      <Unknown index="1039"/>
-      <Unknown index="1040"/>
-      <Unknown index="1041"/>
-      <Unknown index="1042"/>
-      <Unknown index="1043"/>
-      <Unknown index="1044"/>
-      <Unknown index="1045"/>
-      <Unknown index="1046"/>
-      <Unknown index="1047"/>
-      <Unknown index="1048"/>
-      <Unknown index="1049"/>
-      <Unknown index="1050"/>
-      <Unknown index="1051"/>
-      <Unknown index="1052"/>
-      <Unknown index="1053"/>
-      <Unknown index="1054"/>
-      <Unknown index="1055"/>
-      <Unknown index="1056"/>
-      <Unknown index="1057"/>
-      <Unknown index="1058"/>
-      <Unknown index="1059"/>
-      <Unknown index="1060"/>
-      <Unknown index="1061"/>
-      <Unknown index="1062"/>
-      <Unknown index="1063"/>
-      <Unknown index="1064"/>
-      <Unknown index="1065"/>
-      <Unknown index="1066"/>
-      <Unknown index="1067"/>
-      <Unknown index="1068"/>
-      <Unknown index="1069"/>
-      <Unknown index="1070"/>
-      <Unknown index="1071"/>
-      <Unknown index="1072"/>
-      <Unknown index="1073"/>
-      <Unknown index="1074"/>
-      <Unknown index="1075"/>
-      <Unknown index="1076"/>
-      <Unknown index="1077"/>
-      <Unknown index="1078"/>
-      <Unknown index="1079"/>
-      <Unknown index="1080"/>
-      <Unknown index="1081"/>
-      <Unknown index="1082"/>
-      <Unknown index="1083"/>
-      <Unknown index="1084"/>
-      <Unknown index="1085"/>
-      <Unknown index="1086"/>
-      <Unknown index="1087"/>
-      <Unknown index="1088"/>
-      <Unknown index="1089"/>
-      <Unknown index="1090"/>
-      <Unknown index="1091"/>
-      <Unknown index="1092"/>
-      <Unknown index="1093"/>
-      <Unknown index="1094"/>
-      <Unknown index="1095"/>
-      <Unknown index="1096"/>
-      <Unknown index="1097"/>
-      <Unknown index="1098"/>
-      <Unknown index="1099"/>
-      <Unknown index="1100"/>
-      <Unknown index="1101"/>
-      <Unknown index="1102"/>
-      <Unknown index="1103"/>
-      <Unknown index="1104"/>
-      <Unknown index="1105"/>
-      <Unknown index="1106"/>
-      <Unknown index="1107"/>
-      <Unknown index="1108"/>
-      <Unknown index="1109"/>
-      <Unknown index="1110"/>
-      <Unknown index="1111"/>
-      <Unknown index="1112"/>
-      <Unknown index="1113"/>
-      <Unknown index="1114"/>
-      <Unknown index="1115"/>
-      <Unknown index="1116"/>
-      <Unknown index="1117"/>
-      <Unknown index="1118"/>
-      <Unknown index="1119"/>
-      <Unknown index="1120"/>
-      <Unknown index="1121"/>
-      <Unknown index="1122"/>
-      <Unknown index="1123"/>
-      <Unknown index="1124"/>
-      <Unknown index="1125"/>
-      <Unknown index="1126"/>
-      <Unknown index="1127"/>
-      <Unknown index="1128"/>
-      <Unknown index="1129"/>
-      <Unknown index="1130"/>
-      <Unknown index="1131"/>
-      <Unknown index="1132"/>
-      <Unknown index="1133"/>
-      <Unknown index="1134"/>
-      <Unknown index="1135"/>
-      <Unknown index="1136"/>
-      <Unknown index="1137"/>
-      <Unknown index="1138"/>
-      <Unknown index="1139"/>
-      <Unknown index="1140"/>
-      <Unknown index="1141"/>
-      <Unknown index="1142"/>
-      <Unknown index="1143"/>
-      <Unknown index="1144"/>
-      <Unknown index="1145"/>
-      <Unknown index="1146"/>
-      <Unknown index="1147"/>
-      <Unknown index="1148"/>
-      <Unknown index="1149"/>
-      <Unknown index="1150"/>
-      <Unknown index="1151"/>
-      <Unknown index="1152"/>
-      <Unknown index="1153"/>
-      <Unknown index="1154"/>
-      <Unknown index="1155"/>
-      <Unknown index="1156"/>
-      <Unknown index="1157"/>
-      <Unknown index="1158"/>
-      <Unknown index="1159"/>
-      <Unknown index="1160"/>
-      <Unknown index="1161"/>
-      <Unknown index="1162"/>
-      <Unknown index="1163"/>
-      <Unknown index="1164"/>
-      <Unknown index="1165"/>
-      <Unknown index="1166"/>
-      <Unknown index="1167"/>
-      <Unknown index="1168"/>
-      <Unknown index="1169"/>
-      <Unknown index="1170"/>
-      <Unknown index="1171"/>
-      <Unknown index="1172"/>
-      <Unknown index="1173"/>
-      <Unknown index="1174"/>
-      <Unknown index="1175"/>
-      <Unknown index="1176"/>
-      <Unknown index="1177"/>
-      <Unknown index="1178"/>
-      <Unknown index="1179"/>
-      <Unknown index="1180"/>
-      <Unknown index="1181"/>
-      <Unknown index="1182"/>
-      <Unknown index="1183"/>
-      <Unknown index="1184"/>
-      <Unknown index="1185"/>
-      <Unknown index="1186"/>
-      <Unknown index="1187"/>
-      <Unknown index="1188"/>
-      <Unknown index="1189"/>
-      <Unknown index="1190"/>
-      <Unknown index="1191"/>
-      <Unknown index="1192"/>
-      <Unknown index="1193"/>
-      <Unknown index="1194"/>
-      <Unknown index="1195"/>
-      <Unknown index="1196"/>
-      <Unknown index="1197"/>
-      <Unknown index="1198"/>
-      <Unknown index="1199"/>
-      <Unknown index="1200"/>
-      <Unknown index="1201"/>
-      <Unknown index="1202"/>
-      <Unknown index="1203"/>
-      <Unknown index="1204"/>
-      <Unknown index="1205"/>
-      <Unknown index="1206"/>
-      <Unknown index="1207"/>
-      <Unknown index="1208"/>
-      <Unknown index="1209"/>
-      <Unknown index="1210"/>
-      <Unknown index="1211"/>
-      <Unknown index="1212"/>
-      <Unknown index="1213"/>
-      <Unknown index="1214"/>
-      <Unknown index="1215"/>
-      <Unknown index="1216"/>
-      <Unknown index="1217"/>
-      <Unknown index="1218"/>
-      <Unknown index="1219"/>
-      <Unknown index="1220"/>
-      <Unknown index="1221"/>
-      <Unknown index="1222"/>
-      <Unknown index="1223"/>
-      <Unknown index="1224"/>
-      <Unknown index="1225"/>
-      <Unknown index="1226"/>
-      <Unknown index="1227"/>
-      <Unknown index="1228"/>
-      <Unknown index="1229"/>
-      <Unknown index="1230"/>
-      <Unknown index="1231"/>
-      <Unknown index="1232"/>
-      <Unknown index="1233"/>
-      <Unknown index="1234"/>
-      <Unknown index="1235"/>
-      <Unknown index="1236"/>
-      <Unknown index="1237"/>
-      <Unknown index="1238"/>
-      <Unknown index="1239"/>
-      <Unknown index="1240"/>
-      <Unknown index="1241"/>
-      <Unknown index="1242"/>
-      <Unknown index="1243"/>
-      <Unknown index="1244"/>
-      <Unknown index="1245"/>
-      <Unknown index="1246"/>
-      <Unknown index="1247"/>
-      <Unknown index="1248"/>
-      <Unknown index="1249"/>
-      <Unknown index="1250"/>
-      <Unknown index="1251"/>
-      <Unknown index="1252"/>
-      <Unknown index="1253"/>
-      <Unknown index="1254"/>
-      <Unknown index="1255"/>
-      <Unknown index="1256"/>
-      <Unknown index="1257"/>
-      <Unknown index="1258"/>
-      <Unknown index="1259"/>
-      <Unknown index="1260"/>
-      <Unknown index="1261"/>
-      <Unknown index="1262"/>
-      <Unknown index="1263"/>
-      <Unknown index="1264"/>
-      <Unknown index="1265"/>
-      <Unknown index="1266"/>
-      <Unknown index="1267"/>
-      <Unknown index="1268"/>
-      <Unknown index="1269"/>
-      <Unknown index="1270"/>
-      <Unknown index="1271"/>
-      <Unknown index="1272"/>
-      <Unknown index="1273"/>
-      <Unknown index="1274"/>
-      <Unknown index="1275"/>
-      <Unknown index="1276"/>
-      <Unknown index="1277"/>
-      <Unknown index="1278"/>
-      <Unknown index="1279"/>
-      <Unknown index="1280"/>
-      <Unknown index="1281"/>
-      <Unknown index="1282"/>
-      <Unknown index="1283"/>
-      <Unknown index="1284"/>
-      <Unknown index="1285"/>
-      <Unknown index="1286"/>
-      <Unknown index="1287"/>
-      <Unknown index="1288"/>
-      <Unknown index="1289"/>
-      <Unknown index="1290"/>
-      <Unknown index="1291"/>
-      <Unknown index="1292"/>
-      <Unknown index="1293"/>
-      <Unknown index="1294"/>
-      <Unknown index="1295"/>
-      <Unknown index="1296"/>
-      <Unknown index="1297"/>
-      <Unknown index="1298"/>
-      <Unknown index="1299"/>
-      <Unknown index="1300"/>
-      <Unknown index="1301"/>
-      <Unknown index="1302"/>
-      <Unknown index="1303"/>
-      <Unknown index="1304"/>
-      <Unknown index="1305"/>
-      <Unknown index="1306"/>
-      <Unknown index="1307"/>
-      <Unknown index="1308"/>
-      <Unknown index="1309"/>
-      <Unknown index="1310"/>
-      <Unknown index="1311"/>
-      <Unknown index="1312"/>
-      <Unknown index="1313"/>
-      <Unknown index="1314"/>
-      <Unknown index="1315"/>
-      <Unknown index="1316"/>
-      <Unknown index="1317"/>
-      <Unknown index="1318"/>
-      <Unknown index="1319"/>
-      <Unknown index="1320"/>
-      <Unknown index="1321"/>
-      <Unknown index="1322"/>
-      <Unknown index="1323"/>
-      <Unknown index="1324"/>
-      <Unknown index="1325"/>
-      <Unknown index="1326"/>
-      <Unknown index="1327"/>
-      <Unknown index="1328"/>
-      <Unknown index="1329"/>
-      <Unknown index="1330"/>
-      <Unknown index="1331"/>
-      <Unknown index="1332"/>
-      <Unknown index="1333"/>
-      <Unknown index="1334"/>
-      <Unknown index="1335"/>
-      <Unknown index="1336"/>
-      <Unknown index="1337"/>
-      <Unknown index="1338"/>
-      <Unknown index="1339"/>
-      <Unknown index="1340"/>
-      <Unknown index="1341"/>
-      <Unknown index="1342"/>
-      <Unknown index="1343"/>
-      <Unknown index="1344"/>
-      <Unknown index="1345"/>
-      <Unknown index="1346"/>
-      <Unknown index="1347"/>
-      <Unknown index="1348"/>
-      <Unknown index="1349"/>
-      <Unknown index="1350"/>
-      <Unknown index="1351"/>
-      <Unknown index="1352"/>
-      <Unknown index="1353"/>
-      <Unknown index="1354"/>
-      <Unknown index="1355"/>
-      <Unknown index="1356"/>
-      <Unknown index="1357"/>
-      <Unknown index="1358"/>
-      <Unknown index="1359"/>
-      <Unknown index="1360"/>
-      <Unknown index="1361"/>
-      <Unknown index="1362"/>
-      <Unknown index="1363"/>
-      <Unknown index="1364"/>
-      <Unknown index="1365"/>
-      <Unknown index="1366"/>
-      <Unknown index="1367"/>
-      <Unknown index="1368"/>
-      <Unknown index="1369"/>
-      <Unknown index="1370"/>
-      <Unknown index="1371"/>
-      <Unknown index="1372"/>
-      <Unknown index="1373"/>
-      <Unknown index="1374"/>
-      <Unknown index="1375"/>
-      <Unknown index="1376"/>
-      <Unknown index="1377"/>
-      <Unknown index="1378"/>
-      <Unknown index="1379"/>
-      <Unknown index="1380"/>
-      <Unknown index="1381"/>
-      <Unknown index="1382"/>
-      <Unknown index="1383"/>
-      <Unknown index="1384"/>
-      <Unknown index="1385"/>
-      <Unknown index="1386"/>
-      <Unknown index="1387"/>
-      <Unknown index="1388"/>
-      <Unknown index="1389"/>
-      <Unknown index="1390"/>
-      <Unknown index="1391"/>
-      <Unknown index="1392"/>
-      <Unknown index="1393"/>
-      <Unknown index="1394"/>
-      <Unknown index="1395"/>
-      <Unknown index="1396"/>
-      <Unknown index="1397"/>
-      <Unknown index="1398"/>
-      <Unknown index="1399"/>
-      <Unknown index="1400"/>
-      <Unknown index="1401"/>
-      <Unknown index="1402"/>
-      <Unknown index="1403"/>
-      <Unknown index="1404"/>
-      <Unknown index="1405"/>
-      <Unknown index="1406"/>
-      <Unknown index="1407"/>
-      <Unknown index="1408"/>
-      <Unknown index="1409"/>
-      <Unknown index="1410"/>
-      <Unknown index="1411"/>
-      <Unknown index="1412"/>
-      <Unknown index="1413"/>
-      <Unknown index="1414"/>
-      <Unknown index="1415"/>
-      <Unknown index="1416"/>
-      <Unknown index="1417"/>
-      <Unknown index="1418"/>
-      <Unknown index="1419"/>
-      <Unknown index="1420"/>
-      <Unknown index="1421"/>
-      <Unknown index="1422"/>
-      <Unknown index="1423"/>
-      <Unknown index="1424"/>
-      <Unknown index="1425"/>
-      <Unknown index="1426"/>
-      <Unknown index="1427"/>
-      <Unknown index="1428"/>
-      <Unknown index="1429"/>
-      <Unknown index="1430"/>
-      <Unknown index="1431"/>
-      <Unknown index="1432"/>
-      <Unknown index="1433"/>
-      <Unknown index="1434"/>
-      <Unknown index="1435"/>
-      <Unknown index="1436"/>
-      <Unknown index="1437"/>
-      <Unknown index="1438"/>
-      <Unknown index="1439"/>
-      <Unknown index="1440"/>
-      <Unknown index="1441"/>
-      <Unknown index="1442"/>
-      <Unknown index="1443"/>
-      <Unknown index="1444"/>
-      <Unknown index="1445"/>
-      <Unknown index="1446"/>
-      <Unknown index="1447"/>
-      <Unknown index="1448"/>
-      <Unknown index="1449"/>
-      <Unknown index="1450"/>
-      <Unknown index="1451"/>
-      <Unknown index="1452"/>
-      <Unknown index="1453"/>
-      <Unknown index="1454"/>
-      <Unknown index="1455"/>
-      <Unknown index="1456"/>
-      <Unknown index="1457"/>
-      <Unknown index="1458"/>
-      <Unknown index="1459"/>
-      <Unknown index="1460"/>
-      <Unknown index="1461"/>
-      <Unknown index="1462"/>
-      <Unknown index="1463"/>
-      <Unknown index="1464"/>
-      <Unknown index="1465"/>
-      <Unknown index="1466"/>
-      <Unknown index="1467"/>
-      <Unknown index="1468"/>
-      <Unknown index="1469"/>
-      <Unknown index="1470"/>
-      <Unknown index="1471"/>
-      <Unknown index="1472"/>
-      <Unknown index="1473"/>
-      <Unknown index="1474"/>
-      <Unknown index="1475"/>
-      <Unknown index="1476"/>
-      <Unknown index="1477"/>
-      <Unknown index="1478"/>
-      <Unknown index="1479"/>
-      <Unknown index="1480"/>
-      <Unknown index="1481"/>
-      <Unknown index="1482"/>
-      <Unknown index="1483"/>
-      <Unknown index="1484"/>
-      <Unknown index="1485"/>
-      <Unknown index="1486"/>
-      <Unknown index="1487"/>
-      <Unknown index="1488"/>
-      <Unknown index="1489"/>
-      <Unknown index="1490"/>
-      <Unknown index="1491"/>
-      <Unknown index="1492"/>
-      <Unknown index="1493"/>
-      <Unknown index="1494"/>
-      <Unknown index="1495"/>
-      <Unknown index="1496"/>
-      <Unknown index="1497"/>
-      <Unknown index="1498"/>
-      <Unknown index="1499"/>
-      <Unknown index="1500"/>
-      <Unknown index="1501"/>
-      <Unknown index="1502"/>
-      <Unknown index="1503"/>
-      <Unknown index="1504"/>
-      <Unknown index="1505"/>
-      <Unknown index="1506"/>
-      <Unknown index="1507"/>
-      <Unknown index="1508"/>
-      <Unknown index="1509"/>
-      <Unknown index="1510"/>
-      <Unknown index="1511"/>
-      <Unknown index="1512"/>
-      <Unknown index="1513"/>
-      <Unknown index="1514"/>
-      <Unknown index="1515"/>
-      <Unknown index="1516"/>
-      <Unknown index="1517"/>
-      <Unknown index="1518"/>
-      <Unknown index="1519"/>
-      <Unknown index="1520"/>
-      <Unknown index="1521"/>
-      <Unknown index="1522"/>
-      <Unknown index="1523"/>
-      <Unknown index="1524"/>
-      <Unknown index="1525"/>
-      <Unknown index="1526"/>
-      <Unknown index="1527"/>
-      <Unknown index="1528"/>
-      <Unknown index="1529"/>
-      <Unknown index="1530"/>
-      <Unknown index="1531"/>
-      <Unknown index="1532"/>
-      <Unknown index="1533"/>
-      <Unknown index="1534"/>
-      <Unknown index="1535"/>
-      <Unknown index="1536"/>
-      <Unknown index="1537"/>
-      <Unknown index="1538"/>
-      <Unknown index="1539"/>
-      <Unknown index="1540"/>
-      <Unknown index="1541"/>
-      <Unknown index="1542"/>
-      <Unknown index="1543"/>
-      <Unknown index="1544"/>
-      <Unknown index="1545"/>
-      <Unknown index="1546"/>
-      <Unknown index="1547"/>
-      <Unknown index="1548"/>
-      <Unknown index="1549"/>
-      <Unknown index="1550"/>
-      <Unknown index="1551"/>
-      <Unknown index="1552"/>
-      <Unknown index="1553"/>
-      <Unknown index="1554"/>
-      <Unknown index="1555"/>
-      <Unknown index="1556"/>
-      <Unknown index="1557"/>
-      <Unknown index="1558"/>
-      <Unknown index="1559"/>
-      <Unknown index="1560"/>
-      <Unknown index="1561"/>
-      <Unknown index="1562"/>
-      <Unknown index="1563"/>
-      <Unknown index="1564"/>
-      <Unknown index="1565"/>
-      <Unknown index="1566"/>
-      <Unknown index="1567"/>
-      <Unknown index="1568"/>
-      <Unknown index="1569"/>
-      <Unknown index="1570"/>
-      <Unknown index="1571"/>
-      <Unknown index="1572"/>
-      <Unknown index="1573"/>
-      <Unknown index="1574"/>
-      <Unknown index="1575"/>
-      <Unknown index="1576"/>
-      <Unknown index="1577"/>
-      <Unknown index="1578"/>
-      <Unknown index="1579"/>
-      <Unknown index="1580"/>
-      <Unknown index="1581"/>
-      <Unknown index="1582"/>
-      <Unknown index="1583"/>
-      <Unknown index="1584"/>
-      <Unknown index="1585"/>
-      <Unknown index="1586"/>
-      <Unknown index="1587"/>
-      <Unknown index="1588"/>
-      <Unknown index="1589"/>
-      <Unknown index="1590"/>
-      <Unknown index="1591"/>
-      <Unknown index="1592"/>
-      <Unknown index="1593"/>
-      <Unknown index="1594"/>
-      <Unknown index="1595"/>
-      <Unknown index="1596"/>
-      <Unknown index="1597"/>
-      <Unknown index="1598"/>
-      <Unknown index="1599"/>
-      <Unknown index="1600"/>
-      <Unknown index="1601"/>
-      <Unknown index="1602"/>
-      <Unknown index="1603"/>
-      <Unknown index="1604"/>
-      <Unknown index="1605"/>
-      <Unknown index="1606"/>
-      <Unknown index="1607"/>
-      <Unknown index="1608"/>
-      <Unknown index="1609"/>
-      <Unknown index="1610"/>
-      <Unknown index="1611"/>
-      <Unknown index="1612"/>
-      <Unknown index="1613"/>
-      <Unknown index="1614"/>
-      <Unknown index="1615"/>
-      <Unknown index="1616"/>
-      <Unknown index="1617"/>
-      <Unknown index="1618"/>
-      <Unknown index="1619"/>
-      <Unknown index="1620"/>
-      <Unknown index="1621"/>
-      <Unknown index="1622"/>
-      <Unknown index="1623"/>
-      <Unknown index="1624"/>
-      <Unknown index="1625"/>
-      <Unknown index="1626"/>
-      <Unknown index="1627"/>
-      <Unknown index="1628"/>
-      <Unknown index="1629"/>
-      <Unknown index="1630"/>
-      <Unknown index="1631"/>
-      <Unknown index="1632"/>
-      <Unknown index="1633"/>
-      <Unknown index="1634"/>
-      <Unknown index="1635"/>
-      <Unknown index="1636"/>
-      <Unknown index="1637"/>
-      <Unknown index="1638"/>
-      <Unknown index="1639"/>
-      <Unknown index="1640"/>
-      <Unknown index="1641"/>
-      <Unknown index="1642"/>
-      <Unknown index="1643"/>
-      <Unknown index="1644"/>
-      <Unknown index="1645"/>
-      <Unknown index="1646"/>
-      <Unknown index="1647"/>
-      <Unknown index="1648"/>
-      <Unknown index="1649"/>
-      <Unknown index="1650"/>
-      <Unknown index="1651"/>
-      <Unknown index="1652"/>
-      <Unknown index="1653"/>
-      <Unknown index="1654"/>
-      <Unknown index="1655"/>
-      <Unknown index="1656"/>
-      <Unknown index="1657"/>
-      <Unknown index="1658"/>
-      <Unknown index="1659"/>
-      <Unknown index="1660"/>
-      <Unknown index="1661"/>
-      <Unknown index="1662"/>
-      <Unknown index="1663"/>
-      <Unknown index="1664"/>
-      <Unknown index="1665"/>
-      <Unknown index="1666"/>
-      <Unknown index="1667"/>
-      <Unknown index="1668"/>
-      <Unknown index="1669"/>
-      <Unknown index="1670"/>
-      <Unknown index="1671"/>
-      <Unknown index="1672"/>
-      <Unknown index="1673"/>
-      <Unknown index="1674"/>
-      <Unknown index="1675"/>
-      <Unknown index="1676"/>
-      <Unknown index="1677"/>
-      <Unknown index="1678"/>
-      <Unknown index="1679"/>
-      <Unknown index="1680"/>
-      <Unknown index="1681"/>
-      <Unknown index="1682"/>
-      <Unknown index="1683"/>
-      <Unknown index="1684"/>
-      <Unknown index="1685"/>
-      <Unknown index="1686"/>
-      <Unknown index="1687"/>
-      <Unknown index="1688"/>
-      <Unknown index="1689"/>
-      <Unknown index="1690"/>
-      <Unknown index="1691"/>
-      <Unknown index="1692"/>
-      <Unknown index="1693"/>
-      <Unknown index="1694"/>
-      <Unknown index="1695"/>
-      <Unknown index="1696"/>
-      <Unknown index="1697"/>
-      <Unknown index="1698"/>
-      <Unknown index="1699"/>
-      <Unknown index="1700"/>
-      <Unknown index="1701"/>
-      <Unknown index="1702"/>
-      <Unknown index="1703"/>
-      <Unknown index="1704"/>
-      <Unknown index="1705"/>
-      <Unknown index="1706"/>
-      <Unknown index="1707"/>
-      <Unknown index="1708"/>
-      <Unknown index="1709"/>
-      <Unknown index="1710"/>
-      <Unknown index="1711"/>
-      <Unknown index="1712"/>
-      <Unknown index="1713"/>
-      <Unknown index="1714"/>
-      <Unknown index="1715"/>
-      <Unknown index="1716"/>
-      <Unknown index="1717"/>
-      <Unknown index="1718"/>
-      <Unknown index="1719"/>
-      <Unknown index="1720"/>
-      <Unknown index="1721"/>
-      <Unknown index="1722"/>
-      <Unknown index="1723"/>
-      <Unknown index="1724"/>
-      <Unknown index="1725"/>
-      <Unknown index="1726"/>
-      <Unknown index="1727"/>
-      <Unknown index="1728"/>
-      <Unknown index="1729"/>
-      <Unknown index="1730"/>
-      <Unknown index="1731"/>
-      <Unknown index="1732"/>
-      <Unknown index="1733"/>
-      <Unknown index="1734"/>
-      <Unknown index="1735"/>
-      <Unknown index="1736"/>
-      <Unknown index="1737"/>
-      <Unknown index="1738"/>
-      <Unknown index="1739"/>
-      <Unknown index="1740"/>
-      <Unknown index="1741"/>
-      <Unknown index="1742"/>
-      <Unknown index="1743"/>
-      <Unknown index="1744"/>
-      <Unknown index="1745"/>
-      <Unknown index="1746"/>
-      <Unknown index="1747"/>
-      <Unknown index="1748"/>
-      <Unknown index="1749"/>
-      <Unknown index="1750"/>
-      <Unknown index="1751"/>
-      <Unknown index="1752"/>
-      <Unknown index="1753"/>
-      <Unknown index="1754"/>
-      <Unknown index="1755"/>
-      <Unknown index="1756"/>
-      <Unknown index="1757"/>
-      <Unknown index="1758"/>
-      <Unknown index="1759"/>
-      <Unknown index="1760"/>
-      <Unknown index="1761"/>
-      <Unknown index="1762"/>
-      <Unknown index="1763"/>
-      <Unknown index="1764"/>
-      <Unknown index="1765"/>
-      <Unknown index="1766"/>
-      <Unknown index="1767"/>
-      <Unknown index="1768"/>
-      <Unknown index="1769"/>
-      <Unknown index="1770"/>
-      <Unknown index="1771"/>
-      <Unknown index="1772"/>
-      <Unknown index="1773"/>
-      <Unknown index="1774"/>
-      <Unknown index="1775"/>
-      <Unknown index="1776"/>
-      <Unknown index="1777"/>
-      <Unknown index="1778"/>
-      <Unknown index="1779"/>
-      <Unknown index="1780"/>
-      <Unknown index="1781"/>
-      <Unknown index="1782"/>
-      <Unknown index="1783"/>
-      <Unknown index="1784"/>
-      <Unknown index="1785"/>
-      <Unknown index="1786"/>
-      <Unknown index="1787"/>
-      <Unknown index="1788"/>
-      <Unknown index="1789"/>
-      <Unknown index="1790"/>
-      <Unknown index="1791"/>
-      <Unknown index="1792"/>
-      <Unknown index="1793"/>
-      <Unknown index="1794"/>
-      <Unknown index="1795"/>
-      <Unknown index="1796"/>
-      <Unknown index="1797"/>
-      <Unknown index="1798"/>
-      <Unknown index="1799"/>
-      <Unknown index="1800"/>
-      <Unknown index="1801"/>
-      <Unknown index="1802"/>
-      <Unknown index="1803"/>
-      <Unknown index="1804"/>
-      <Unknown index="1805"/>
-      <Unknown index="1806"/>
-      <Unknown index="1807"/>
-      <Unknown index="1808"/>
-      <Unknown index="1809"/>
-      <Unknown index="1810"/>
-      <Unknown index="1811"/>
-      <Unknown index="1812"/>
-      <Unknown index="1813"/>
-      <Unknown index="1814"/>
-      <Unknown index="1815"/>
-      <Unknown index="1816"/>
-      <Unknown index="1817"/>
-      <Unknown index="1818"/>
-      <Unknown index="1819"/>
-      <Unknown index="1820"/>
-      <Unknown index="1821"/>
-      <Unknown index="1822"/>
-      <Unknown index="1823"/>
-      <Unknown index="1824"/>
-      <Unknown index="1825"/>
-      <Unknown index="1826"/>
-      <Unknown index="1827"/>
-      <Unknown index="1828"/>
-      <Unknown index="1829"/>
-      <Unknown index="1830"/>
-      <Unknown index="1831"/>
-      <Unknown index="1832"/>
-      <Unknown index="1833"/>
-      <Unknown index="1834"/>
-      <Unknown index="1835"/>
-      <Unknown index="1836"/>
-      <Unknown index="1837"/>
-      <Unknown index="1838"/>
-      <Unknown index="1839"/>
-      <Unknown index="1840"/>
-      <Unknown index="1841"/>
-      <Unknown index="1842"/>
-      <Unknown index="1843"/>
-      <Unknown index="1844"/>
-      <Unknown index="1845"/>
-      <Unknown index="1846"/>
-      <Unknown index="1847"/>
-      <Unknown index="1848"/>
-      <Unknown index="1849"/>
-      <Unknown index="1850"/>
-      <Unknown index="1851"/>
-      <Unknown index="1852"/>
-      <Unknown index="1853"/>
-      <Unknown index="1854"/>
-      <Unknown index="1855"/>
-      <Unknown index="1856"/>
-      <Unknown index="1857"/>
-      <Unknown index="1858"/>
-      <Unknown index="1859"/>
-      <Unknown index="1860"/>
-      <Unknown index="1861"/>
-      <Unknown index="1862"/>
-      <Unknown index="1863"/>
-      <Unknown index="1864"/>
-      <Unknown index="1865"/>
-      <Unknown index="1866"/>
-      <Unknown index="1867"/>
-      <Unknown index="1868"/>
-      <Unknown index="1869"/>
-      <Unknown index="1870"/>
-      <Unknown index="1871"/>
-      <Unknown index="1872"/>
-      <Unknown index="1873"/>
-      <Unknown index="1874"/>
-      <Unknown index="1875"/>
-      <Unknown index="1876"/>
-      <Unknown index="1877"/>
-      <Unknown index="1878"/>
-      <Unknown index="1879"/>
-      <Unknown index="1880"/>
-      <Unknown index="1881"/>
-      <Unknown index="1882"/>
-      <Unknown index="1883"/>
-      <Unknown index="1884"/>
-      <Unknown index="1885"/>
-      <Unknown index="1886"/>
-      <Unknown index="1887"/>
-      <Unknown index="1888"/>
-      <Unknown index="1889"/>
-      <Unknown index="1890"/>
-      <Unknown index="1891"/>
-      <Unknown index="1892"/>
-      <Unknown index="1893"/>
-      <Unknown index="1894"/>
-      <Unknown index="1895"/>
-      <Unknown index="1896"/>
-      <Unknown index="1897"/>
-      <Unknown index="1898"/>
-      <Unknown index="1899"/>
-      <Unknown index="1900"/>
-      <Unknown index="1901"/>
-      <Unknown index="1902"/>
-      <Unknown index="1903"/>
-      <Unknown index="1904"/>
-      <Unknown index="1905"/>
-      <Unknown index="1906"/>
-      <Unknown index="1907"/>
-      <Unknown index="1908"/>
-      <Unknown index="1909"/>
-      <Unknown index="1910"/>
-      <Unknown index="1911"/>
-      <Unknown index="1912"/>
-      <Unknown index="1913"/>
-      <Unknown index="1914"/>
-      <Unknown index="1915"/>
-      <Unknown index="1916"/>
-      <Unknown index="1917"/>
-      <Unknown index="1918"/>
-      <Unknown index="1919"/>
-      <Unknown index="1920"/>
-      <Unknown index="1921"/>
-      <Unknown index="1922"/>
-      <Unknown index="1923"/>
-      <Unknown index="1924"/>
-      <Unknown index="1925"/>
-      <Unknown index="1926"/>
-      <Unknown index="1927"/>
-      <Unknown index="1928"/>
-      <Unknown index="1929"/>
-      <Unknown index="1930"/>
-      <Unknown index="1931"/>
-      <Unknown index="1932"/>
-      <Unknown index="1933"/>
-      <Unknown index="1934"/>
-      <Unknown index="1935"/>
-      <Unknown index="1936"/>
-      <Unknown index="1937"/>
-      <Unknown index="1938"/>
-      <Unknown index="1939"/>
-      <Unknown index="1940"/>
-      <Unknown index="1941"/>
-      <Unknown index="1942"/>
-      <Unknown index="1943"/>
-      <Unknown index="1944"/>
-      <Unknown index="1945"/>
-      <Unknown index="1946"/>
-      <Unknown index="1947"/>
-      <Unknown index="1948"/>
-      <Unknown index="1949"/>
-      <Unknown index="1950"/>
-      <Unknown index="1951"/>
-      <Unknown index="1952"/>
-      <Unknown index="1953"/>
-      <Unknown index="1954"/>
-      <Unknown index="1955"/>
-      <Unknown index="1956"/>
-      <Unknown index="1957"/>
-      <Unknown index="1958"/>
-      <Unknown index="1959"/>
-      <Unknown index="1960"/>
-      <Unknown index="1961"/>
-      <Unknown index="1962"/>
-      <Unknown index="1963"/>
-      <Unknown index="1964"/>
-      <Unknown index="1965"/>
-      <Unknown index="1966"/>
-      <Unknown index="1967"/>
-      <Unknown index="1968"/>
-      <Unknown index="1969"/>
-      <Unknown index="1970"/>
-      <Unknown index="1971"/>
-      <Unknown index="1972"/>
-      <Unknown index="1973"/>
-      <Unknown index="1974"/>
-      <Unknown index="1975"/>
-      <Unknown index="1976"/>
-      <Unknown index="1977"/>
-      <Unknown index="1978"/>
-      <Unknown index="1979"/>
-      <Unknown index="1980"/>
-      <Unknown index="1981"/>
-      <Unknown index="1982"/>
-      <Unknown index="1983"/>
-      <Unknown index="1984"/>
-      <Unknown index="1985"/>
-      <Unknown index="1986"/>
-      <Unknown index="1987"/>
-      <Unknown index="1988"/>
-      <Unknown index="1989"/>
-      <Unknown index="1990"/>
-      <Unknown index="1991"/>
-      <Unknown index="1992"/>
-      <Unknown index="1993"/>
-      <Unknown index="1994"/>
-      <Unknown index="1995"/>
-      <Unknown index="1996"/>
-      <Unknown index="1997"/>
-      <Unknown index="1998"/>
-      <Unknown index="1999"/>
-      <Unknown index="2000"/>
-      <Unknown index="2001"/>
-      <Unknown index="2002"/>
-      <Unknown index="2003"/>
-      <Unknown index="2004"/>
-      <Unknown index="2005"/>
-      <Unknown index="2006"/>
-      <Unknown index="2007"/>
-      <Unknown index="2008"/>
-      <Unknown index="2009"/>
-      <Unknown index="2010"/>
-      <Unknown index="2011"/>
-      <Unknown index="2012"/>
-      <Unknown index="2013"/>
-      <Unknown index="2014"/>
-      <Unknown index="2015"/>
-      <Unknown index="2016"/>
-      <Unknown index="2017"/>
-      <Unknown index="2018"/>
-      <Unknown index="2019"/>
-      <Unknown index="2020"/>
-      <Unknown index="2021"/>
-      <Unknown index="2022"/>
-      <Unknown index="2023"/>
-      <Unknown index="2024"/>
-      <Unknown index="2025"/>
-      <Unknown index="2026"/>
-      <Unknown index="2027"/>
-      <Unknown index="2028"/>
-      <Unknown index="2029"/>
-      <Unknown index="2030"/>
-      <Unknown index="2031"/>
-      <Unknown index="2032"/>
-      <Unknown index="2033"/>
-      <Unknown index="2034"/>
-      <Unknown index="2035"/>
-      <Unknown index="2036"/>
-      <Unknown index="2037"/>
-      <Unknown index="2038"/>
-      <Unknown index="2039"/>
-      <Unknown index="2040"/>
-      <Unknown index="2041"/>
-      <Unknown index="2042"/>
-      <Unknown index="2043"/>
-      <Unknown index="2044"/>
-      <Unknown index="2045"/>
-      <Unknown index="2046"/>
-      <Unknown index="2047"/>
-      <Unknown index="2048"/>
-      <Unknown index="2049"/>
-      <Unknown index="2050"/>
-      <Unknown index="2051"/>
-      <Unknown index="2052"/>
-      <Unknown index="2053"/>
-      <Unknown index="2054"/>
-      <Unknown index="2055"/>
-      <Unknown index="2056"/>
-      <Unknown index="2057"/>
-      <Unknown index="2058"/>
-      <Unknown index="2059"/>
-      <Unknown index="2060"/>
-      <Unknown index="2061"/>
-      <Unknown index="2062"/>
-      <Unknown index="2063"/>
-      <Unknown index="2064"/>
-      <Unknown index="2065"/>
-      <Unknown index="2066"/>
-      <Unknown index="2067"/>
-      <Unknown index="2068"/>
-      <Unknown index="2069"/>
-      <Unknown index="2070"/>
-      <Unknown index="2071"/>
-      <Unknown index="2072"/>
-      <Unknown index="2073"/>
-      <Unknown index="2074"/>
-      <Unknown index="2075"/>
-      <Unknown index="2076"/>
-      <Unknown index="2077"/>
-      <Unknown index="2078"/>
-      <Unknown index="2079"/>
-      <Unknown index="2080"/>
-      <Unknown index="2081"/>
-      <Unknown index="2082"/>
-      <Unknown index="2083"/>
-      <Unknown index="2084"/>
-      <Unknown index="2085"/>
-      <Unknown index="2086"/>
-      <Unknown index="2087"/>
-      <Unknown index="2088"/>
-      <Unknown index="2089"/>
-      <Unknown index="2090"/>
-      <Unknown index="2091"/>
-      <Unknown index="2092"/>
-      <Unknown index="2093"/>
-      <Unknown index="2094"/>
-      <Unknown index="2095"/>
-      <Unknown index="2096"/>
-      <Unknown index="2097"/>
-      <Unknown index="2098"/>
-      <Unknown index="2099"/>
-      <Unknown index="2100"/>
-      <Unknown index="2101"/>
-      <Unknown index="2102"/>
-      <Unknown index="2103"/>
-      <Unknown index="2104"/>
-      <Unknown index="2105"/>
-      <Unknown index="2106"/>
-      <Unknown index="2107"/>
-      <Unknown index="2108"/>
-      <Unknown index="2109"/>
-      <Unknown index="2110"/>
-      <Unknown index="2111"/>
-      <Unknown index="2112"/>
-      <Unknown index="2113"/>
-      <Unknown index="2114"/>
-      <Unknown index="2115"/>
-      <Unknown index="2116"/>
-      <Unknown index="2117"/>
-      <Unknown index="2118"/>
-      <Unknown index="2119"/>
-      <Unknown index="2120"/>
-      <Unknown index="2121"/>
-      <Unknown index="2122"/>
-      <Unknown index="2123"/>
-      <Unknown index="2124"/>
-      <Unknown index="2125"/>
-      <Unknown index="2126"/>
-      <Unknown index="2127"/>
-      <Unknown index="2128"/>
-      <Unknown index="2129"/>
-      <Unknown index="2130"/>
-      <Unknown index="2131"/>
-      <Unknown index="2132"/>
-      <Unknown index="2133"/>
-      <Unknown index="2134"/>
-      <Unknown index="2135"/>
-      <Unknown index="2136"/>
-      <Unknown index="2137"/>
-      <Unknown index="2138"/>
-      <Unknown index="2139"/>
-      <Unknown index="2140"/>
-      <Unknown index="2141"/>
-      <Unknown index="2142"/>
-      <Unknown index="2143"/>
-      <Unknown index="2144"/>
-      <Unknown index="2145"/>
-      <Unknown index="2146"/>
-      <Unknown index="2147"/>
-      <Unknown index="2148"/>
-      <Unknown index="2149"/>
-      <Unknown index="2150"/>
-      <Unknown index="2151"/>
-      <Unknown index="2152"/>
-      <Unknown index="2153"/>
-      <Unknown index="2159"/>
-      <Unknown index="2160"/>
-      <Unknown index="2161"/>
-      <Unknown index="2162"/>
-      <Unknown index="2163"/>
-      <Unknown index="2164"/>
-      <Unknown index="2165"/>
-      <Unknown index="2166"/>
-      <Unknown index="2167"/>
-      <Unknown index="2168"/>
-      <Unknown index="2169"/>
-      <Unknown index="2170"/>
-      <Unknown index="2171"/>
-      <Unknown index="2172"/>
-      <Unknown index="2173"/>
-      <Unknown index="2174"/>
-      <Unknown index="2175"/>
-      <Unknown index="2176"/>
-      <Unknown index="2177"/>
-      <Unknown index="2178"/>
-      <Unknown index="2179"/>
-      <Unknown index="2180"/>
-      <Unknown index="2181"/>
-      <Unknown index="2182"/>
-      <Unknown index="2183"/>
-      <Unknown index="2184"/>
-      <Unknown index="2185"/>
-      <Unknown index="2186"/>
-      <Unknown index="2187"/>
-      <Unknown index="2188"/>
-      <Unknown index="2189"/>
-      <Unknown index="2190"/>
-      <Unknown index="2191"/>
-      <Unknown index="2192"/>
-      <Unknown index="2193"/>
-      <Unknown index="2194"/>
-      <Unknown index="2195"/>
-      <Unknown index="2196"/>
-      <Unknown index="2197"/>
-      <Unknown index="2198"/>
-      <Unknown index="2199"/>
-      <Unknown index="2200"/>
-      <Unknown index="2201"/>
-      <Unknown index="2202"/>
-      <Unknown index="2203"/>
-      <Unknown index="2204"/>
-      <Unknown index="2205"/>
-      <Unknown index="2206"/>
-      <Unknown index="2207"/>
-      <Unknown index="2208"/>
-      <Unknown index="2209"/>
-      <Unknown index="2210"/>
-      <Unknown index="2211"/>
-      <Unknown index="2212"/>
-      <Unknown index="2213"/>
-      <Unknown index="2214"/>
-      <Unknown index="2215"/>
-      <Unknown index="2216"/>
-      <Unknown index="2217"/>
-      <Unknown index="2218"/>
-      <Unknown index="2219"/>
-      <Unknown index="2220"/>
-      <Unknown index="2221"/>
-      <Unknown index="2222"/>
-      <Unknown index="2223"/>
-      <Unknown index="2224"/>
-      <Unknown index="2225"/>
-      <Unknown index="2226"/>
-      <Unknown index="2227"/>
-      <Unknown index="2228"/>
-      <Unknown index="2229"/>
-      <Unknown index="2230"/>
-      <Unknown index="2231"/>
-      <Unknown index="2232"/>
-      <Unknown index="2233"/>
-      <Unknown index="2234"/>
-      <Unknown index="2235"/>
-      <Unknown index="2236"/>
-      <Unknown index="2237"/>
-      <Unknown index="2238"/>
-      <Unknown index="2239"/>
-      <Unknown index="2240"/>
-      <Unknown index="2241"/>
-      <Unknown index="2242"/>
-      <Unknown index="2243"/>
-      <Unknown index="2244"/>
-      <Unknown index="2245"/>
-      <Unknown index="2246"/>
-      <Unknown index="2247"/>
-      <Unknown index="2248"/>
-      <Unknown index="2249"/>
-      <Unknown index="2250"/>
-      <Unknown index="2251"/>
-      <Unknown index="2252"/>
-      <Unknown index="2253"/>
-      <Unknown index="2254"/>
-      <Unknown index="2255"/>
-      <Unknown index="2256"/>
-      <Unknown index="2257"/>
-      <Unknown index="2258"/>
-      <Unknown index="2259"/>
-      <Unknown index="2260"/>
-      <Unknown index="2261"/>
-      <Unknown index="2262"/>
-      <Unknown index="2264"/>
-      <Unknown index="2265"/>
-      <Unknown index="2266"/>
-      <Unknown index="2267"/>
-      <Unknown index="2268"/>
-      <Unknown index="2269"/>
-      <Unknown index="2270"/>
-      <Unknown index="2271"/>
-      <Unknown index="2272"/>
-      <Unknown index="2273"/>
-      <Unknown index="2274"/>
-      <Unknown index="2275"/>
-      <Unknown index="2276"/>
-      <Unknown index="2277"/>
-      <Unknown index="2278"/>
-      <Unknown index="2279"/>
-      <Unknown index="2280"/>
-      <Unknown index="2281"/>
-      <Unknown index="2282"/>
-      <Unknown index="2283"/>
-      <Unknown index="2284"/>
-      <Unknown index="2285"/>
-      <Unknown index="2286"/>
-      <Unknown index="2287"/>
-      <Unknown index="2288"/>
-      <Unknown index="2289"/>
-      <Unknown index="2290"/>
-      <Unknown index="2291"/>
-      <Unknown index="2292"/>
-      <Unknown index="2293"/>
-      <Unknown index="2294"/>
-      <Unknown index="2295"/>
-      <Unknown index="2296"/>
-      <Unknown index="2297"/>
-      <Unknown index="2298"/>
-      <Unknown index="2299"/>
-      <Unknown index="2300"/>
-      <Unknown index="2301"/>
-      <Unknown index="2302"/>
-      <Unknown index="2303"/>
-      <Unknown index="2304"/>
-      <Unknown index="2305"/>
-      <Unknown index="2306"/>
-      <Unknown index="2307"/>
-      <Unknown index="2308"/>
-      <Unknown index="2309"/>
-      <Unknown index="2310"/>
-      <Unknown index="2311"/>
-      <Unknown index="2312"/>
-      <Unknown index="2313"/>
-      <Unknown index="2314"/>
-      <Unknown index="2315"/>
-      <Unknown index="2317"/>
-      <Unknown index="2318"/>
-      <Unknown index="2319"/>
-      <Unknown index="2320"/>
-      <Unknown index="2321"/>
-      <Unknown index="2322"/>
-      <Unknown index="2323"/>
-      <Unknown index="2324"/>
-      <Unknown index="2325"/>
-      <Unknown index="2326"/>
-      <Unknown index="2327"/>
-      <Unknown index="2328"/>
-      <Unknown index="2329"/>
-      <Unknown index="2330"/>
-      <Unknown index="2331"/>
-      <Unknown index="2332"/>
-      <Unknown index="2333"/>
-      <Unknown index="2334"/>
-      <Unknown index="2335"/>
-      <Unknown index="2336"/>
-      <Unknown index="2337"/>
-      <Unknown index="2338"/>
-      <Unknown index="2339"/>
-      <Unknown index="2340"/>
-      <Unknown index="2341"/>
-      <Unknown index="2342"/>
-      <Unknown index="2343"/>
-      <Unknown index="2344"/>
-      <Unknown index="2345"/>
-      <Unknown index="2346"/>
-      <Unknown index="2347"/>
-      <Unknown index="2348"/>
-      <Unknown index="2349"/>
-      <Unknown index="2350"/>
-      <Unknown index="2351"/>
-      <Unknown index="2352"/>
-      <Unknown index="2353"/>
-      <Unknown index="2354"/>
-      <Unknown index="2355"/>
-      <Unknown index="2356"/>
-      <Unknown index="2357"/>
-      <Unknown index="2358"/>
-      <Unknown index="2359"/>
-      <Unknown index="2360"/>
-      <Unknown index="2361"/>
-      <Unknown index="2362"/>
-      <Unknown index="2363"/>
-      <Unknown index="2364"/>
-      <Unknown index="2365"/>
-      <Unknown index="2366"/>
-      <Unknown index="2367"/>
-      <Unknown index="2368"/>
-      <Unknown index="2370"/>
-      <Unknown index="2371"/>
-      <Unknown index="2372"/>
-      <Unknown index="2373"/>
-      <Unknown index="2374"/>
-      <Unknown index="2375"/>
-      <Unknown index="2376"/>
-      <Unknown index="2377"/>
-      <Unknown index="2378"/>
-      <Unknown index="2379"/>
-      <Unknown index="2380"/>
-      <Unknown index="2381"/>
-      <Unknown index="2382"/>
-      <Unknown index="2383"/>
-      <Unknown index="2384"/>
-      <Unknown index="2385"/>
-      <Unknown index="2386"/>
-      <Unknown index="2387"/>
-      <Unknown index="2388"/>
-      <Unknown index="2389"/>
-      <Unknown index="2390"/>
-      <Unknown index="2391"/>
-      <Unknown index="2392"/>
-      <Unknown index="2393"/>
-      <Unknown index="2394"/>
-      <Unknown index="2395"/>
-      <Unknown index="2396"/>
-      <Unknown index="2397"/>
-      <Unknown index="2398"/>
-      <Unknown index="2399"/>
-      <Unknown index="2400"/>
-      <Unknown index="2401"/>
-      <Unknown index="2402"/>
-      <Unknown index="2403"/>
-      <Unknown index="2404"/>
-      <Unknown index="2405"/>
-      <Unknown index="2406"/>
-      <Unknown index="2407"/>
-      <Unknown index="2408"/>
-      <Unknown index="2409"/>
-      <Unknown index="2410"/>
-      <Unknown index="2411"/>
-      <Unknown index="2412"/>
-      <Unknown index="2413"/>
-      <Unknown index="2414"/>
-      <Unknown index="2415"/>
-      <Unknown index="2416"/>
-      <Unknown index="2417"/>
-      <Unknown index="2418"/>
-      <Unknown index="2419"/>
-      <Unknown index="2420"/>
-      <Unknown index="2421"/>
-      <Unknown index="2422"/>
-      <Unknown index="2423"/>
-      <Unknown index="2424"/>
-      <Unknown index="2425"/>
-      <Unknown index="2426"/>
-      <Unknown index="2427"/>
-      <Unknown index="2428"/>
-      <Unknown index="2429"/>
-      <Unknown index="2430"/>
-      <Unknown index="2431"/>
-      <Unknown index="2432"/>
-      <Unknown index="2433"/>
-      <Unknown index="2434"/>
-      <Unknown index="2435"/>
-      <Unknown index="2436"/>
-      <Unknown index="2437"/>
-      <Unknown index="2438"/>
-      <Unknown index="2439"/>
-      <Unknown index="2440"/>
-      <Unknown index="2441"/>
-      <Unknown index="2442"/>
-      <Unknown index="2443"/>
-      <Unknown index="2444"/>
-      <Unknown index="2445"/>
-      <Unknown index="2446"/>
-      <Unknown index="2447"/>
-      <Unknown index="2448"/>
-      <Unknown index="2449"/>
-      <Unknown index="2450"/>
-      <Unknown index="2451"/>
-      <Unknown index="2452"/>
-      <Unknown index="2453"/>
-      <Unknown index="2454"/>
-      <Unknown index="2455"/>
-      <Unknown index="2456"/>
-      <Unknown index="2457"/>
-      <Unknown index="2458"/>
-      <Unknown index="2459"/>
-      <Unknown index="2460"/>
-      <Unknown index="2461"/>
-      <Unknown index="2475"/>
-      <Unknown index="2476"/>
-      <Unknown index="2477"/>
-      <Unknown index="2478"/>
-      <Unknown index="2479"/>
-      <Unknown index="2480"/>
-      <Unknown index="2481"/>
-      <Unknown index="2482"/>
-      <Unknown index="2483"/>
-      <Unknown index="2484"/>
-      <Unknown index="2485"/>
-      <Unknown index="2486"/>
-      <Unknown index="2487"/>
-      <Unknown index="2488"/>
-      <Unknown index="2489"/>
-      <Unknown index="2490"/>
-      <Unknown index="2491"/>
-      <Unknown index="2492"/>
-      <Unknown index="2493"/>
-      <Unknown index="2494"/>
-      <Unknown index="2495"/>
-      <Unknown index="2496"/>
-      <Unknown index="2497"/>
-      <Unknown index="2498"/>
-      <Unknown index="2499"/>
-      <Unknown index="2500"/>
-      <Unknown index="2501"/>
-      <Unknown index="2502"/>
-      <Unknown index="2503"/>
-      <Unknown index="2504"/>
-      <Unknown index="2505"/>
-      <Unknown index="2506"/>
-      <Unknown index="2507"/>
-      <Unknown index="2508"/>
-      <Unknown index="2509"/>
-      <Unknown index="2510"/>
-      <Unknown index="2511"/>
-      <Unknown index="2512"/>
-      <Unknown index="2513"/>
-      <Unknown index="2514"/>
-      <Unknown index="2515"/>
-      <Unknown index="2516"/>
-      <Unknown index="2517"/>
-      <Unknown index="2518"/>
-      <Unknown index="2519"/>
-      <Unknown index="2520"/>
-      <Unknown index="2521"/>
-      <Unknown index="2522"/>
-      <Unknown index="2523"/>
-      <Unknown index="2524"/>
-      <Unknown index="2525"/>
-      <Unknown index="2526"/>
-      <Unknown index="2527"/>
-      <Unknown index="2528"/>
-      <Unknown index="2529"/>
-      <Unknown index="2530"/>
-      <Unknown index="2531"/>
-      <Unknown index="2532"/>
-      <Unknown index="2533"/>
-      <Unknown index="2534"/>
-      <Unknown index="2535"/>
-      <Unknown index="2536"/>
-      <Unknown index="2537"/>
-      <Unknown index="2538"/>
-      <Unknown index="2539"/>
-      <Unknown index="2540"/>
-      <Unknown index="2541"/>
-      <Unknown index="2542"/>
-      <Unknown index="2543"/>
-      <Unknown index="2544"/>
-      <Unknown index="2545"/>
-      <Unknown index="2546"/>
-      <Unknown index="2547"/>
-      <Unknown index="2548"/>
-      <Unknown index="2549"/>
-      <Unknown index="2550"/>
-      <Unknown index="2551"/>
-      <Unknown index="2552"/>
-      <Unknown index="2553"/>
-      <Unknown index="2554"/>
-      <Unknown index="2555"/>
-      <Unknown index="2556"/>
-      <Unknown index="2557"/>
-      <Unknown index="2558"/>
-      <Unknown index="2559"/>
-      <Unknown index="2560"/>
-      <Unknown index="2561"/>
-      <Unknown index="2562"/>
-      <Unknown index="2563"/>
-      <Unknown index="2564"/>
-      <Unknown index="2565"/>
-      <Unknown index="2566"/>
-      <Unknown index="2567"/>
-      <Unknown index="2568"/>
-      <Unknown index="2569"/>
-      <Unknown index="2570"/>
-      <Unknown index="2571"/>
-      <Unknown index="2572"/>
-      <Unknown index="2573"/>
-      <Unknown index="2574"/>
-      <Unknown index="2575"/>
-      <Unknown index="2576"/>
-      <Unknown index="2577"/>
-      <Unknown index="2578"/>
-      <Unknown index="2579"/>
-      <Unknown index="2580"/>
-      <Unknown index="2581"/>
-      <Unknown index="2582"/>
-      <Unknown index="2583"/>
-      <Unknown index="2584"/>
-      <Unknown index="2585"/>
-      <Unknown index="2586"/>
-      <Unknown index="2587"/>
-      <Unknown index="2588"/>
-      <Unknown index="2589"/>
-      <Unknown index="2590"/>
-      <Unknown index="2591"/>
-      <Unknown index="2592"/>
-      <Unknown index="2593"/>
-      <Unknown index="2594"/>
-      <Unknown index="2595"/>
-      <Unknown index="2596"/>
-      <Unknown index="2597"/>
-      <Unknown index="2598"/>
-      <Unknown index="2599"/>
-      <Unknown index="2600"/>
-      <Unknown index="2601"/>
-      <Unknown index="2602"/>
-      <Unknown index="2603"/>
-      <Unknown index="2604"/>
-      <Unknown index="2605"/>
-      <Unknown index="2606"/>
-      <Unknown index="2607"/>
-      <Unknown index="2608"/>
-      <Unknown index="2609"/>
-      <Unknown index="2610"/>
-      <Unknown index="2611"/>
-      <Unknown index="2612"/>
-      <Unknown index="2613"/>
-      <Unknown index="2614"/>
-      <Unknown index="2615"/>
-      <Unknown index="2616"/>
-      <Unknown index="2617"/>
-      <Unknown index="2618"/>
-      <Unknown index="2619"/>
-      <Unknown index="2620"/>
-      <Unknown index="2621"/>
-      <Unknown index="2622"/>
-      <Unknown index="2623"/>
-      <Unknown index="2624"/>
-      <Unknown index="2625"/>
-      <Unknown index="2626"/>
-      <Unknown index="2627"/>
-      <Unknown index="2628"/>
-      <Unknown index="2629"/>
-      <Unknown index="2630"/>
-      <Unknown index="2631"/>
-      <Unknown index="2632"/>
-      <Unknown index="2633"/>
-      <Unknown index="2634"/>
-      <Unknown index="2635"/>
-      <Unknown index="2636"/>
-      <Unknown index="2637"/>
-      <Unknown index="2638"/>
-      <Unknown index="2639"/>
-      <Unknown index="2640"/>
-      <Unknown index="2641"/>
-      <Unknown index="2642"/>
-      <Unknown index="2643"/>
-      <Unknown index="2644"/>
-      <Unknown index="2645"/>
-      <Unknown index="2646"/>
-      <Unknown index="2647"/>
-      <Unknown index="2648"/>
-      <Unknown index="2649"/>
-      <Unknown index="2650"/>
-      <Unknown index="2651"/>
-      <Unknown index="2652"/>
-      <Unknown index="2653"/>
-      <Unknown index="2654"/>
-      <Unknown index="2655"/>
-      <Unknown index="2656"/>
-      <Unknown index="2657"/>
-      <Unknown index="2658"/>
-      <Unknown index="2659"/>
-      <Unknown index="2660"/>
-      <Unknown index="2661"/>
-      <Unknown index="2662"/>
-      <Unknown index="2663"/>
-      <Unknown index="2664"/>
-      <Unknown index="2665"/>
-      <Unknown index="2666"/>
-      <Unknown index="2667"/>
-      <Unknown index="2668"/>
-      <Unknown index="2669"/>
-      <Unknown index="2670"/>
-      <Unknown index="2671"/>
-      <Unknown index="2672"/>
-      <Unknown index="2673"/>
-      <Unknown index="2674"/>
-      <Unknown index="2675"/>
-      <Unknown index="2676"/>
-      <Unknown index="2677"/>
-      <Unknown index="2678"/>
-      <Unknown index="2679"/>
-      <Unknown index="2680"/>
-      <Unknown index="2681"/>
-      <Unknown index="2682"/>
-      <Unknown index="2683"/>
-      <Unknown index="2684"/>
-      <Unknown index="2685"/>
-      <Unknown index="2686"/>
-      <Unknown index="2687"/>
-      <Unknown index="2688"/>
-      <Unknown index="2689"/>
-      <Unknown index="2690"/>
-      <Unknown index="2691"/>
-      <Unknown index="2692"/>
-      <Unknown index="2693"/>
-      <Unknown index="2694"/>
-      <Unknown index="2695"/>
-      <Unknown index="2696"/>
-      <Unknown index="2697"/>
-      <Unknown index="2698"/>
-      <Unknown index="2699"/>
-      <Unknown index="2700"/>
-      <Unknown index="2701"/>
-      <Unknown index="2702"/>
-      <Unknown index="2703"/>
-      <Unknown index="2704"/>
-      <Unknown index="2705"/>
-      <Unknown index="2706"/>
-      <Unknown index="2707"/>
-      <Unknown index="2708"/>
-      <Unknown index="2709"/>
-      <Unknown index="2710"/>
-      <Unknown index="2711"/>
-      <Unknown index="2712"/>
-      <Unknown index="2713"/>
-      <Unknown index="2714"/>
-      <Unknown index="2715"/>
-      <Unknown index="2716"/>
-      <Unknown index="2717"/>
-      <Unknown index="2718"/>
-      <Unknown index="2719"/>
-      <Unknown index="2720"/>
-      <Unknown index="2721"/>
-      <Unknown index="2722"/>
-      <Unknown index="2723"/>
-      <Unknown index="2724"/>
-      <Unknown index="2725"/>
-      <Unknown index="2726"/>
-      <Unknown index="2727"/>
-      <Unknown index="2728"/>
-      <Unknown index="2729"/>
-      <Unknown index="2730"/>
-      <Unknown index="2731"/>
-      <Unknown index="2732"/>
-      <Unknown index="2733"/>
-      <Unknown index="2734"/>
-      <Unknown index="2735"/>
-      <Unknown index="2736"/>
-      <Unknown index="2737"/>
-      <Unknown index="2738"/>
-      <Unknown index="2739"/>
-      <Unknown index="2740"/>
-      <Unknown index="2741"/>
-      <Unknown index="2742"/>
-      <Unknown index="2743"/>
-      <Unknown index="2744"/>
-      <Unknown index="2745"/>
-      <Unknown index="2746"/>
-      <Unknown index="2747"/>
-      <Unknown index="2748"/>
-      <Unknown index="2749"/>
-      <Unknown index="2750"/>
-      <Unknown index="2751"/>
-      <Unknown index="2752"/>
-      <Unknown index="2753"/>
-      <Unknown index="2754"/>
-      <Unknown index="2755"/>
-      <Unknown index="2756"/>
-      <Unknown index="2757"/>
-      <Unknown index="2758"/>
-      <Unknown index="2759"/>
-      <Unknown index="2760"/>
-      <Unknown index="2761"/>
-      <Unknown index="2762"/>
-      <Unknown index="2763"/>
-      <Unknown index="2764"/>
-      <Unknown index="2765"/>
-      <Unknown index="2766"/>
-      <Unknown index="2767"/>
-      <Unknown index="2768"/>
-      <Unknown index="2769"/>
-      <Unknown index="2770"/>
-      <Unknown index="2771"/>
-      <Unknown index="2772"/>
-      <Unknown index="2773"/>
-      <Unknown index="2774"/>
-      <Unknown index="2775"/>
-      <Unknown index="2776"/>
-      <Unknown index="2777"/>
-      <Unknown index="2778"/>
-      <Unknown index="2779"/>
-      <Unknown index="2780"/>
-      <Unknown index="2781"/>
-      <Unknown index="2782"/>
-      <Unknown index="2783"/>
-      <Unknown index="2784"/>
-      <Unknown index="2785"/>
-      <Unknown index="2786"/>
-      <Unknown index="2787"/>
-      <Unknown index="2788"/>
-      <Unknown index="2789"/>
-      <Unknown index="2790"/>
-      <Unknown index="2791"/>
-      <Unknown index="2792"/>
-      <Unknown index="2793"/>
-      <Unknown index="2794"/>
-      <Unknown index="2795"/>
-      <Unknown index="2796"/>
-      <Unknown index="2797"/>
-      <Unknown index="2798"/>
-      <Unknown index="2799"/>
-      <Unknown index="2800"/>
-      <Unknown index="2801"/>
-      <Unknown index="2802"/>
-      <Unknown index="2803"/>
-      <Unknown index="2804"/>
-      <Unknown index="2805"/>
-      <Unknown index="2806"/>
-      <Unknown index="2807"/>
-      <Unknown index="2808"/>
-      <Unknown index="2809"/>
-      <Unknown index="2810"/>
-      <Unknown index="2811"/>
-      <Unknown index="2812"/>
-      <Unknown index="2813"/>
-      <Unknown index="2814"/>
-      <Unknown index="2815"/>
-      <Unknown index="2816"/>
-      <Unknown index="2817"/>
-      <Unknown index="2818"/>
-      <Unknown index="2819"/>
-      <Unknown index="2820"/>
-      <Unknown index="2821"/>
-      <Unknown index="2822"/>
-      <Unknown index="2823"/>
-      <Unknown index="2824"/>
-      <Unknown index="2825"/>
-      <Unknown index="2826"/>
-      <Unknown index="2827"/>
-      <Unknown index="2828"/>
-      <Unknown index="2829"/>
-      <Unknown index="2830"/>
-      <Unknown index="2831"/>
-      <Unknown index="2832"/>
-      <Unknown index="2833"/>
-      <Unknown index="2834"/>
-      <Unknown index="2835"/>
-      <Unknown index="2836"/>
-      <Unknown index="2837"/>
-      <Unknown index="2838"/>
-      <Unknown index="2839"/>
-      <Unknown index="2840"/>
-      <Unknown index="2841"/>
-      <Unknown index="2842"/>
-      <Unknown index="2843"/>
-      <Unknown index="2844"/>
-      <Unknown index="2845"/>
-      <Unknown index="2846"/>
-      <Unknown index="2847"/>
-      <Unknown index="2848"/>
-      <Unknown index="2849"/>
-      <Unknown index="2850"/>
-      <Unknown index="2851"/>
-      <Unknown index="2852"/>
-      <Unknown index="2853"/>
-      <Unknown index="2854"/>
-      <Unknown index="2855"/>
-      <Unknown index="2856"/>
-      <Unknown index="2857"/>
-      <Unknown index="2858"/>
-      <Unknown index="2859"/>
-      <Unknown index="2860"/>
-      <Unknown index="2861"/>
-      <Unknown index="2862"/>
-      <Unknown index="2863"/>
-      <Unknown index="2864"/>
-      <Unknown index="2865"/>
-      <Unknown index="2866"/>
-      <Unknown index="2867"/>
-      <Unknown index="2868"/>
-      <Unknown index="2869"/>
-      <Unknown index="2870"/>
-      <Unknown index="2871"/>
-      <Unknown index="2872"/>
-      <Unknown index="2873"/>
-      <Unknown index="2874"/>
-      <Unknown index="2875"/>
-      <Unknown index="2876"/>
-      <Unknown index="2877"/>
-      <Unknown index="2878"/>
-      <Unknown index="2879"/>
-      <Unknown index="2880"/>
-      <Unknown index="2881"/>
-      <Unknown index="2882"/>
-      <Unknown index="2883"/>
-      <Unknown index="2884"/>
-      <Unknown index="2885"/>
-      <Unknown index="2886"/>
-      <Unknown index="2887"/>
-      <Unknown index="2888"/>
-      <Unknown index="2889"/>
-      <Unknown index="2890"/>
-      <Unknown index="2891"/>
-      <Unknown index="2892"/>
-      <Unknown index="2893"/>
-      <Unknown index="2894"/>
-      <Unknown index="2895"/>
-      <Unknown index="2896"/>
-      <Unknown index="2897"/>
-      <Unknown index="2898"/>
-      <Unknown index="2899"/>
-      <Unknown index="2900"/>
-      <Unknown index="2901"/>
-      <Unknown index="2902"/>
-      <Unknown index="2903"/>
-      <Unknown index="2904"/>
-      <Unknown index="2905"/>
-      <Unknown index="2906"/>
-      <Unknown index="2907"/>
-      <Unknown index="2908"/>
-      <Unknown index="2909"/>
-      <Unknown index="2910"/>
-      <Unknown index="2911"/>
-      <Unknown index="2912"/>
-      <Unknown index="2913"/>
-      <Unknown index="2914"/>
-      <Unknown index="2915"/>
-      <Unknown index="2916"/>
-      <Unknown index="2917"/>
-      <Unknown index="2918"/>
-      <Unknown index="2919"/>
-      <Unknown index="2920"/>
-      <Unknown index="2921"/>
-      <Unknown index="2922"/>
-      <Unknown index="2923"/>
-      <Unknown index="2924"/>
-      <Unknown index="2925"/>
-      <Unknown index="2926"/>
-      <Unknown index="2927"/>
-      <Unknown index="2928"/>
-      <Unknown index="2929"/>
-      <Unknown index="2930"/>
-      <Unknown index="2931"/>
-      <Unknown index="2932"/>
-      <Unknown index="2933"/>
-      <Unknown index="2934"/>
-      <Unknown index="2935"/>
-      <Unknown index="2936"/>
-      <Unknown index="2937"/>
-      <Unknown index="2938"/>
-      <Unknown index="2939"/>
-      <Unknown index="2940"/>
-      <Unknown index="2941"/>
-      <Unknown index="2942"/>
-      <Unknown index="2943"/>
-      <Unknown index="2944"/>
-      <Unknown index="2945"/>
-      <Unknown index="2946"/>
-      <Unknown index="2947"/>
-      <Unknown index="2948"/>
-      <Unknown index="2949"/>
-      <Unknown index="2950"/>
-      <Unknown index="2951"/>
-      <Unknown index="2952"/>
-      <Unknown index="2953"/>
-      <Unknown index="2954"/>
-      <Unknown index="2955"/>
-      <Unknown index="2956"/>
-      <Unknown index="2957"/>
-      <Unknown index="2958"/>
-      <Unknown index="2959"/>
-      <Unknown index="2960"/>
-      <Unknown index="2961"/>
-      <Unknown index="2962"/>
-      <Unknown index="2963"/>
-      <Unknown index="2964"/>
-      <Unknown index="2965"/>
-      <Unknown index="2966"/>
-      <Unknown index="2967"/>
-      <Unknown index="2968"/>
-      <Unknown index="2969"/>
-      <Unknown index="2970"/>
-      <Unknown index="2971"/>
-      <Unknown index="2972"/>
-      <Unknown index="2973"/>
-      <Unknown index="2974"/>
-      <Unknown index="2975"/>
-      <Unknown index="2976"/>
-      <Unknown index="2977"/>
-      <Unknown index="2978"/>
-      <Unknown index="2979"/>
-      <Unknown index="2980"/>
-      <Unknown index="2981"/>
-      <Unknown index="2982"/>
-      <Unknown index="2983"/>
-      <Unknown index="2984"/>
-      <Unknown index="2985"/>
-      <Unknown index="2986"/>
-      <Unknown index="2987"/>
-      <Unknown index="2988"/>
-      <Unknown index="2989"/>
-      <Unknown index="2990"/>
-      <Unknown index="2991"/>
-      <Unknown index="2992"/>
-      <Unknown index="2993"/>
-      <Unknown index="2994"/>
-      <Unknown index="2995"/>
-      <Unknown index="2996"/>
-      <Unknown index="2997"/>
-      <Unknown index="2998"/>
-      <Unknown index="2999"/>
-      <Unknown index="3000"/>
-      <Unknown index="3001"/>
-      <Unknown index="3002"/>
-      <Unknown index="3003"/>
-      <Unknown index="3004"/>
-      <Unknown index="3005"/>
-      <Unknown index="3006"/>
-      <Unknown index="3007"/>
-      <Unknown index="3008"/>
-      <Unknown index="3009"/>
-      <Unknown index="3010"/>
-      <Unknown index="3011"/>
-      <Unknown index="3012"/>
-      <Unknown index="3013"/>
-      <Unknown index="3014"/>
-      <Unknown index="3015"/>
-      <Unknown index="3016"/>
-      <Unknown index="3017"/>
-      <Unknown index="3018"/>
-      <Unknown index="3019"/>
-      <Unknown index="3020"/>
-      <Unknown index="3021"/>
-      <Unknown index="3022"/>
-      <Unknown index="3023"/>
-      <Unknown index="3024"/>
-      <Unknown index="3025"/>
-      <Unknown index="3026"/>
-      <Unknown index="3027"/>
-      <Unknown index="3028"/>
-      <Unknown index="3029"/>
-      <Unknown index="3030"/>
-      <Unknown index="3031"/>
-      <Unknown index="3032"/>
-      <Unknown index="3033"/>
-      <Unknown index="3034"/>
-      <Unknown index="3035"/>
-      <Unknown index="3036"/>
-      <Unknown index="3037"/>
-      <Unknown index="3038"/>
-      <Unknown index="3039"/>
-      <Unknown index="3040"/>
-      <Unknown index="3041"/>
-      <Unknown index="3042"/>
-      <Unknown index="3043"/>
-      <Unknown index="3044"/>
-      <Unknown index="3045"/>
-      <Unknown index="3046"/>
-      <Unknown index="3047"/>
-      <Unknown index="3048"/>
-      <Unknown index="3049"/>
-      <Unknown index="3050"/>
-      <Unknown index="3051"/>
-      <Unknown index="3052"/>
-      <Unknown index="3053"/>
-      <Unknown index="3054"/>
-      <Unknown index="3055"/>
-      <Unknown index="3056"/>
-      <Unknown index="3057"/>
-      <Unknown index="3058"/>
-      <Unknown index="3059"/>
-      <Unknown index="3060"/>
-      <Unknown index="3061"/>
-      <Unknown index="3062"/>
-      <Unknown index="3063"/>
-      <Unknown index="3064"/>
-      <Unknown index="3065"/>
-      <Unknown index="3066"/>
-      <Unknown index="3067"/>
-      <Unknown index="3068"/>
-      <Unknown index="3069"/>
-      <Unknown index="3070"/>
-      <Unknown index="3071"/>
-      <Unknown index="3072"/>
-      <Unknown index="3073"/>
-      <Unknown index="3074"/>
-      <Unknown index="3075"/>
-      <Unknown index="3076"/>
-      <Unknown index="3077"/>
-      <Unknown index="3078"/>
-      <Unknown index="3079"/>
-      <Unknown index="3080"/>
-      <Unknown index="3081"/>
-      <Unknown index="3082"/>
-      <Unknown index="3083"/>
-      <Unknown index="3084"/>
-      <Unknown index="3085"/>
-      <Unknown index="3086"/>
-      <Unknown index="3087"/>
-      <Unknown index="3088"/>
-      <Unknown index="3089"/>
-      <Unknown index="3090"/>
-      <Unknown index="3091"/>
-      <Unknown index="3092"/>
-      <Unknown index="3093"/>
-      <Unknown index="3094"/>
-      <Unknown index="3095"/>
-      <Unknown index="3096"/>
-      <Unknown index="3097"/>
-      <Unknown index="3098"/>
-      <Unknown index="3099"/>
-      <Unknown index="3100"/>
-      <Unknown index="3101"/>
-      <Unknown index="3102"/>
-      <Unknown index="3103"/>
-      <Unknown index="3104"/>
-      <Unknown index="3105"/>
-      <Unknown index="3106"/>
-      <Unknown index="3107"/>
-      <Unknown index="3108"/>
-      <Unknown index="3109"/>
-      <Unknown index="3110"/>
-      <Unknown index="3111"/>
-      <Unknown index="3112"/>
-      <Unknown index="3113"/>
-      <Unknown index="3114"/>
-      <Unknown index="3115"/>
-      <Unknown index="3116"/>
-      <Unknown index="3117"/>
-      <Unknown index="3118"/>
-      <Unknown index="3119"/>
-      <Unknown index="3120"/>
-      <Unknown index="3121"/>
-      <Unknown index="3122"/>
-      <Unknown index="3123"/>
-      <Unknown index="3124"/>
-      <Unknown index="3125"/>
-      <Unknown index="3126"/>
-      <Unknown index="3127"/>
-      <Unknown index="3128"/>
-      <Unknown index="3129"/>
-      <Unknown index="3130"/>
-      <Unknown index="3131"/>
-      <Unknown index="3132"/>
-      <Unknown index="3133"/>
-      <Unknown index="3134"/>
-      <Unknown index="3135"/>
-      <Unknown index="3136"/>
-      <Unknown index="3137"/>
-      <Unknown index="3138"/>
-      <Unknown index="3139"/>
-      <Unknown index="3140"/>
-      <Unknown index="3141"/>
-      <Unknown index="3142"/>
-      <Unknown index="3143"/>
-      <Unknown index="3144"/>
-      <Unknown index="3145"/>
-      <Unknown index="3146"/>
-      <Unknown index="3147"/>
-      <Unknown index="3148"/>
-      <Unknown index="3149"/>
-      <Unknown index="3150"/>
-      <Unknown index="3151"/>
-      <Unknown index="3152"/>
-      <Unknown index="3153"/>
-      <Unknown index="3154"/>
-      <Unknown index="3155"/>
-      <Unknown index="3156"/>
-      <Unknown index="3157"/>
-      <Unknown index="3158"/>
-      <Unknown index="3159"/>
-      <Unknown index="3160"/>
-      <Unknown index="3161"/>
-      <Unknown index="3162"/>
-      <Unknown index="3163"/>
-      <Unknown index="3164"/>
-      <Unknown index="3165"/>
-      <Unknown index="3166"/>
-      <Unknown index="3167"/>
-      <Unknown index="3168"/>
-      <Unknown index="3169"/>
-      <Unknown index="3170"/>
-      <Unknown index="3171"/>
-      <Unknown index="3172"/>
-      <Unknown index="3173"/>
-      <Unknown index="3174"/>
-      <Unknown index="3175"/>
-      <Unknown index="3176"/>
-      <Unknown index="3177"/>
-      <Unknown index="3178"/>
-      <Unknown index="3179"/>
-      <Unknown index="3180"/>
-      <Unknown index="3181"/>
-      <Unknown index="3182"/>
-      <Unknown index="3183"/>
-      <Unknown index="3184"/>
-      <Unknown index="3185"/>
-      <Unknown index="3186"/>
-      <Unknown index="3187"/>
-      <Unknown index="3188"/>
-      <Unknown index="3189"/>
-      <Unknown index="3190"/>
-      <Unknown index="3191"/>
-      <Unknown index="3192"/>
-      <Unknown index="3193"/>
-      <Unknown index="3194"/>
-      <Unknown index="3195"/>
-      <Unknown index="3196"/>
-      <Unknown index="3197"/>
-      <Unknown index="3198"/>
-      <Unknown index="3199"/>
-      <Unknown index="3200"/>
-      <Unknown index="3201"/>
-      <Unknown index="3202"/>
-      <Unknown index="3203"/>
-      <Unknown index="3204"/>
-      <Unknown index="3205"/>
-      <Unknown index="3206"/>
-      <Unknown index="3207"/>
-      <Unknown index="3208"/>
-      <Unknown index="3209"/>
-      <Unknown index="3210"/>
-      <Unknown index="3211"/>
-      <Unknown index="3212"/>
-      <Unknown index="3213"/>
-      <Unknown index="3214"/>
-      <Unknown index="3215"/>
-      <Unknown index="3216"/>
-      <Unknown index="3217"/>
-      <Unknown index="3218"/>
-      <Unknown index="3219"/>
-      <Unknown index="3220"/>
-      <Unknown index="3221"/>
-      <Unknown index="3222"/>
-      <Unknown index="3223"/>
-      <Unknown index="3224"/>
-      <Unknown index="3225"/>
-      <Unknown index="3226"/>
-      <Unknown index="3227"/>
-      <Unknown index="3228"/>
-      <Unknown index="3229"/>
-      <Unknown index="3230"/>
-      <Unknown index="3231"/>
-      <Unknown index="3232"/>
-      <Unknown index="3233"/>
-      <Unknown index="3234"/>
-      <Unknown index="3235"/>
-      <Unknown index="3236"/>
-      <Unknown index="3237"/>
-      <Unknown index="3238"/>
-      <Unknown index="3239"/>
-      <Unknown index="3240"/>
-      <Unknown index="3241"/>
-      <Unknown index="3242"/>
-      <Unknown index="3243"/>
-      <Unknown index="3244"/>
-      <Unknown index="3245"/>
-      <Unknown index="3246"/>
-      <Unknown index="3247"/>
-      <Unknown index="3248"/>
-      <Unknown index="3249"/>
-      <Unknown index="3250"/>
-      <Unknown index="3251"/>
-      <Unknown index="3252"/>
-      <Unknown index="3253"/>
-      <Unknown index="3254"/>
-      <Unknown index="3255"/>
-      <Unknown index="3256"/>
-      <Unknown index="3257"/>
-      <Unknown index="3258"/>
-      <Unknown index="3259"/>
-      <Unknown index="3260"/>
-      <Unknown index="3261"/>
-      <Unknown index="3262"/>
-      <Unknown index="3263"/>
-      <Unknown index="3264"/>
-      <Unknown index="3265"/>
-      <Unknown index="3266"/>
-      <Unknown index="3267"/>
-      <Unknown index="3268"/>
-      <Unknown index="3269"/>
-      <Unknown index="3270"/>
-      <Unknown index="3271"/>
-      <Unknown index="3272"/>
-      <Unknown index="3273"/>
-      <Unknown index="3274"/>
-      <Unknown index="3275"/>
-      <Unknown index="3276"/>
-      <Unknown index="3277"/>
-      <Unknown index="3278"/>
-      <Unknown index="3279"/>
-      <Unknown index="3280"/>
-      <Unknown index="3281"/>
-      <Unknown index="3282"/>
-      <Unknown index="3283"/>
-      <Unknown index="3284"/>
-      <Unknown index="3285"/>
-      <Unknown index="3286"/>
-      <Unknown index="3287"/>
-      <Unknown index="3288"/>
-      <Unknown index="3289"/>
-      <Unknown index="3290"/>
-      <Unknown index="3291"/>
-      <Unknown index="3292"/>
-      <Unknown index="3293"/>
-      <Unknown index="3294"/>
-      <Unknown index="3295"/>
-      <Unknown index="3296"/>
-      <Unknown index="3297"/>
-      <Unknown index="3298"/>
-      <Unknown index="3299"/>
-      <Unknown index="3300"/>
-      <Unknown index="3301"/>
-      <Unknown index="3302"/>
-      <Unknown index="3303"/>
-      <Unknown index="3304"/>
-      <Unknown index="3305"/>
-      <Unknown index="3306"/>
-      <Unknown index="3307"/>
-      <Unknown index="3308"/>
-      <Unknown index="3309"/>
-      <Unknown index="3310"/>
-      <Unknown index="3311"/>
-      <Unknown index="3312"/>
-      <Unknown index="3313"/>
-      <Unknown index="3314"/>
-      <Unknown index="3315"/>
-      <Unknown index="3316"/>
-      <Unknown index="3317"/>
-      <Unknown index="3318"/>
-      <Unknown index="3319"/>
-      <Unknown index="3320"/>
-      <Unknown index="3321"/>
-      <Unknown index="3322"/>
+      <Unknown index="455" dependencies=""/>
+      <Unknown index="456" dependencies="1"/>
+      <Unknown index="457" dependencies=""/>
+      <Unknown index="458" dependencies=""/>
+      <Unknown index="459" dependencies=""/>
+      <Unknown index="460" dependencies="1"/>
+      <Unknown index="461" dependencies=""/>
+      <Unknown index="462" dependencies=""/>
+      <Unknown index="463" dependencies=""/>
+      <Unknown index="464" dependencies="1"/>
+      <Unknown index="465" dependencies=""/>
+      <Unknown index="466" dependencies=""/>
+      <Unknown index="467" dependencies=""/>
+      <Unknown index="468" dependencies="1"/>
+      <Unknown index="469" dependencies=""/>
+      <Unknown index="470" dependencies=""/>
+      <Unknown index="471" dependencies=""/>
+      <Unknown index="472" dependencies="1"/>
+      <Unknown index="473" dependencies=""/>
+      <Unknown index="474" dependencies=""/>
+      <Unknown index="475" dependencies=""/>
+      <Unknown index="476" dependencies="1"/>
+      <Unknown index="477" dependencies=""/>
+      <Unknown index="478" dependencies=""/>
+      <Unknown index="479" dependencies=""/>
+      <Unknown index="480" dependencies="1"/>
+      <Unknown index="481" dependencies=""/>
+      <Unknown index="482" dependencies=""/>
+      <Unknown index="483" dependencies=""/>
+      <Unknown index="484" dependencies="1"/>
+      <Unknown index="485" dependencies=""/>
+      <Unknown index="486" dependencies=""/>
+      <Unknown index="487" dependencies=""/>
+      <Unknown index="488" dependencies="1"/>
+      <Unknown index="489" dependencies=""/>
+      <Unknown index="490" dependencies=""/>
+      <Unknown index="491" dependencies=""/>
+      <Unknown index="492" dependencies="1"/>
+      <Unknown index="493" dependencies=""/>
+      <Unknown index="494" dependencies=""/>
+      <Unknown index="495" dependencies=""/>
+      <Unknown index="496" dependencies="1"/>
+      <Unknown index="497" dependencies=""/>
+      <Unknown index="498" dependencies=""/>
+      <Unknown index="499" dependencies=""/>
+      <Unknown index="500" dependencies="1"/>
+      <Unknown index="501" dependencies=""/>
+      <Unknown index="502" dependencies=""/>
+      <Unknown index="503" dependencies=""/>
+      <Unknown index="504" dependencies="1"/>
+      <Unknown index="505" dependencies=""/>
+      <Unknown index="506" dependencies=""/>
+      <Unknown index="507" dependencies=""/>
+      <Unknown index="508" dependencies="1"/>
+      <Unknown index="509" dependencies=""/>
+      <Unknown index="510" dependencies=""/>
+      <Unknown index="511" dependencies=""/>
+      <Unknown index="512" dependencies="1"/>
+      <Unknown index="513" dependencies=""/>
+      <Unknown index="514" dependencies=""/>
+      <Unknown index="515" dependencies=""/>
+      <Unknown index="516" dependencies="1"/>
+      <Unknown index="517" dependencies=""/>
+      <Unknown index="518" dependencies=""/>
+      <Unknown index="519" dependencies=""/>
+      <Unknown index="520" dependencies="1"/>
+      <Unknown index="521" dependencies=""/>
+      <Unknown index="522" dependencies=""/>
+      <Unknown index="523" dependencies=""/>
+      <Unknown index="524" dependencies="1"/>
+      <Unknown index="525" dependencies=""/>
+      <Unknown index="526" dependencies=""/>
+      <Unknown index="527" dependencies=""/>
+      <Unknown index="528" dependencies="1"/>
+      <Unknown index="529" dependencies=""/>
+      <Unknown index="530" dependencies=""/>
+      <Unknown index="531" dependencies=""/>
+      <Unknown index="532" dependencies="1"/>
+      <Unknown index="533" dependencies=""/>
+      <Unknown index="534" dependencies=""/>
+      <Unknown index="535" dependencies=""/>
+      <Unknown index="536" dependencies="1"/>
+      <Unknown index="537" dependencies=""/>
+      <Unknown index="538" dependencies=""/>
+      <Unknown index="539" dependencies=""/>
+      <Unknown index="540" dependencies="1"/>
+      <Unknown index="541" dependencies=""/>
+      <Unknown index="542" dependencies=""/>
+      <Unknown index="543" dependencies=""/>
+      <Unknown index="544" dependencies="1"/>
+      <Unknown index="545" dependencies=""/>
+      <Unknown index="546" dependencies=""/>
+      <Unknown index="547" dependencies=""/>
+      <Unknown index="548" dependencies="1"/>
+      <Unknown index="549" dependencies=""/>
+      <Unknown index="550" dependencies=""/>
+      <Unknown index="551" dependencies=""/>
+      <Unknown index="552" dependencies="1"/>
+      <Unknown index="553" dependencies=""/>
+      <Unknown index="554" dependencies=""/>
+      <Unknown index="555" dependencies=""/>
+      <Unknown index="556" dependencies="1"/>
+      <Unknown index="557" dependencies=""/>
+      <Unknown index="558" dependencies=""/>
+      <Unknown index="559" dependencies=""/>
+      <Unknown index="560" dependencies="1"/>
+      <Unknown index="561" dependencies=""/>
+      <Unknown index="562" dependencies=""/>
+      <Unknown index="563" dependencies=""/>
+      <Unknown index="564" dependencies="1"/>
+      <Unknown index="565" dependencies=""/>
+      <Unknown index="566" dependencies=""/>
+      <Unknown index="567" dependencies=""/>
+      <Unknown index="568" dependencies="1"/>
+      <Unknown index="569" dependencies=""/>
+      <Unknown index="570" dependencies=""/>
+      <Unknown index="571" dependencies=""/>
+      <Unknown index="572" dependencies="1"/>
+      <Unknown index="573" dependencies=""/>
+      <Unknown index="574" dependencies=""/>
+      <Unknown index="575" dependencies=""/>
+      <Unknown index="576" dependencies="1"/>
+      <Unknown index="577" dependencies=""/>
+      <Unknown index="578" dependencies=""/>
+      <Unknown index="579" dependencies=""/>
+      <Unknown index="580" dependencies="1"/>
+      <Unknown index="581" dependencies=""/>
+      <Unknown index="582" dependencies=""/>
+      <Unknown index="583" dependencies=""/>
+      <Unknown index="584" dependencies="1"/>
+      <Unknown index="585" dependencies=""/>
+      <Unknown index="586" dependencies=""/>
+      <Unknown index="587" dependencies=""/>
+      <Unknown index="588" dependencies="1"/>
+      <Unknown index="589" dependencies=""/>
+      <Unknown index="590" dependencies=""/>
+      <Unknown index="591" dependencies=""/>
+      <Unknown index="592" dependencies="1"/>
+      <Unknown index="593" dependencies=""/>
+      <Unknown index="594" dependencies=""/>
+      <Unknown index="595" dependencies=""/>
+      <Unknown index="596" dependencies="1"/>
+      <Unknown index="597" dependencies=""/>
+      <Unknown index="598" dependencies=""/>
+      <Unknown index="599" dependencies=""/>
+      <Unknown index="600" dependencies="1"/>
+      <Unknown index="601" dependencies=""/>
+      <Unknown index="602" dependencies=""/>
+      <Unknown index="603" dependencies=""/>
+      <Unknown index="604" dependencies="1"/>
+      <Unknown index="605" dependencies=""/>
+      <Unknown index="606" dependencies=""/>
+      <Unknown index="607" dependencies=""/>
+      <Unknown index="608" dependencies="1"/>
+      <Unknown index="609" dependencies=""/>
+      <Unknown index="610" dependencies=""/>
+      <Unknown index="611" dependencies=""/>
+      <Unknown index="612" dependencies="1"/>
+      <Unknown index="613" dependencies=""/>
+      <Unknown index="614" dependencies=""/>
+      <Unknown index="615" dependencies=""/>
+      <Unknown index="616" dependencies="1"/>
+      <Unknown index="617" dependencies=""/>
+      <Unknown index="618" dependencies=""/>
+      <Unknown index="619" dependencies=""/>
+      <Unknown index="620" dependencies="1"/>
+      <Unknown index="621" dependencies=""/>
+      <Unknown index="622" dependencies=""/>
+      <Unknown index="623" dependencies=""/>
+      <Unknown index="624" dependencies="1"/>
+      <Unknown index="625" dependencies=""/>
+      <Unknown index="626" dependencies=""/>
+      <Unknown index="627" dependencies=""/>
+      <Unknown index="628" dependencies="1"/>
+      <Unknown index="629" dependencies=""/>
+      <Unknown index="630" dependencies=""/>
+      <Unknown index="631" dependencies=""/>
+      <Unknown index="632" dependencies="1"/>
+      <Unknown index="633" dependencies=""/>
+      <Unknown index="634" dependencies=""/>
+      <Unknown index="635" dependencies=""/>
+      <Unknown index="636" dependencies="1"/>
+      <Unknown index="637" dependencies=""/>
+      <Unknown index="638" dependencies=""/>
+      <Unknown index="639" dependencies=""/>
+      <Unknown index="640" dependencies="1"/>
+      <Unknown index="641" dependencies=""/>
+      <Unknown index="642" dependencies=""/>
+      <Unknown index="643" dependencies=""/>
+      <Unknown index="644" dependencies="1"/>
+      <Unknown index="645" dependencies=""/>
+      <Unknown index="646" dependencies=""/>
+      <Unknown index="647" dependencies=""/>
+      <Unknown index="648" dependencies="1"/>
+      <Unknown index="649" dependencies=""/>
+      <Unknown index="650" dependencies=""/>
+      <Unknown index="651" dependencies=""/>
+      <Unknown index="652" dependencies="1"/>
+      <Unknown index="653" dependencies=""/>
+      <Unknown index="654" dependencies=""/>
+      <Unknown index="655" dependencies=""/>
+      <Unknown index="656" dependencies="1"/>
+      <Unknown index="657" dependencies=""/>
+      <Unknown index="658" dependencies=""/>
+      <Unknown index="659" dependencies=""/>
+      <Unknown index="660" dependencies="1"/>
+      <Unknown index="661" dependencies=""/>
+      <Unknown index="662" dependencies=""/>
+      <Unknown index="663" dependencies=""/>
+      <Unknown index="664" dependencies="1"/>
+      <Unknown index="665" dependencies=""/>
+      <Unknown index="666" dependencies=""/>
+      <Unknown index="667" dependencies=""/>
+      <Unknown index="668" dependencies="1"/>
+      <Unknown index="669" dependencies=""/>
+      <Unknown index="670" dependencies=""/>
+      <Unknown index="671" dependencies=""/>
+      <Unknown index="672" dependencies="1"/>
+      <Unknown index="673" dependencies=""/>
+      <Unknown index="674" dependencies=""/>
+      <Unknown index="675" dependencies=""/>
+      <Unknown index="676" dependencies="1"/>
+      <Unknown index="677" dependencies=""/>
+      <Unknown index="678" dependencies=""/>
+      <Unknown index="679" dependencies=""/>
+      <Unknown index="680" dependencies="1"/>
+      <Unknown index="681" dependencies=""/>
+      <Unknown index="682" dependencies=""/>
+      <Unknown index="683" dependencies=""/>
+      <Unknown index="684" dependencies="1"/>
+      <Unknown index="685" dependencies=""/>
+      <Unknown index="686" dependencies=""/>
+      <Unknown index="687" dependencies=""/>
+      <Unknown index="688" dependencies="1"/>
+      <Unknown index="689" dependencies=""/>
+      <Unknown index="690" dependencies=""/>
+      <Unknown index="691" dependencies=""/>
+      <Unknown index="692" dependencies="1"/>
+      <Unknown index="693" dependencies=""/>
+      <Unknown index="694" dependencies=""/>
+      <Unknown index="695" dependencies=""/>
+      <Unknown index="696" dependencies="1"/>
+      <Unknown index="697" dependencies=""/>
+      <Unknown index="698" dependencies=""/>
+      <Unknown index="699" dependencies=""/>
+      <Unknown index="700" dependencies="1"/>
+      <Unknown index="701" dependencies=""/>
+      <Unknown index="702" dependencies=""/>
+      <Unknown index="703" dependencies=""/>
+      <Unknown index="704" dependencies="1"/>
+      <Unknown index="705" dependencies=""/>
+      <Unknown index="706" dependencies=""/>
+      <Unknown index="707" dependencies=""/>
+      <Unknown index="708" dependencies="1"/>
+      <Unknown index="709" dependencies=""/>
+      <Unknown index="710" dependencies=""/>
+      <Unknown index="711" dependencies=""/>
+      <Unknown index="712" dependencies="1"/>
+      <Unknown index="713" dependencies=""/>
+      <Unknown index="714" dependencies=""/>
+      <Unknown index="715" dependencies=""/>
+      <Unknown index="716" dependencies="1"/>
+      <Unknown index="717" dependencies=""/>
+      <Unknown index="718" dependencies=""/>
+      <Unknown index="719" dependencies=""/>
+      <Unknown index="720" dependencies="1"/>
+      <Unknown index="721" dependencies=""/>
+      <Unknown index="722" dependencies=""/>
+      <Unknown index="723" dependencies=""/>
+      <Unknown index="724" dependencies="1"/>
+      <Unknown index="725" dependencies=""/>
+      <Unknown index="726" dependencies=""/>
+      <Unknown index="727" dependencies=""/>
+      <Unknown index="728" dependencies="1"/>
+      <Unknown index="729" dependencies=""/>
+      <Unknown index="730" dependencies=""/>
+      <Unknown index="731" dependencies=""/>
+      <Unknown index="732" dependencies="1"/>
+      <Unknown index="733" dependencies=""/>
+      <Unknown index="734" dependencies=""/>
+      <Unknown index="735" dependencies=""/>
+      <Unknown index="736" dependencies="1"/>
+      <Unknown index="737" dependencies=""/>
+      <Unknown index="738" dependencies=""/>
+      <Unknown index="739" dependencies=""/>
+      <Unknown index="740" dependencies="1"/>
+      <Unknown index="741" dependencies=""/>
+      <Unknown index="742" dependencies=""/>
+      <Unknown index="743" dependencies=""/>
+      <Unknown index="744" dependencies="1"/>
+      <Unknown index="745" dependencies=""/>
+      <Unknown index="746" dependencies=""/>
+      <Unknown index="747" dependencies=""/>
+      <Unknown index="748" dependencies="1"/>
+      <Unknown index="749" dependencies=""/>
+      <Unknown index="750" dependencies=""/>
+      <Unknown index="751" dependencies=""/>
+      <Unknown index="752" dependencies="1"/>
+      <Unknown index="753" dependencies=""/>
+      <Unknown index="754" dependencies=""/>
+      <Unknown index="755" dependencies=""/>
+      <Unknown index="756" dependencies="1"/>
+      <Unknown index="757" dependencies=""/>
+      <Unknown index="758" dependencies=""/>
+      <Unknown index="759" dependencies=""/>
+      <Unknown index="760" dependencies="1"/>
+      <Unknown index="761" dependencies=""/>
+      <Unknown index="762" dependencies=""/>
+      <Unknown index="763" dependencies=""/>
+      <Unknown index="764" dependencies="1"/>
+      <Unknown index="765" dependencies=""/>
+      <Unknown index="766" dependencies=""/>
+      <Unknown index="767" dependencies=""/>
+      <Unknown index="768" dependencies="1"/>
+      <Unknown index="769" dependencies=""/>
+      <Unknown index="770" dependencies=""/>
+      <Unknown index="771" dependencies=""/>
+      <Unknown index="772" dependencies="1"/>
+      <Unknown index="773" dependencies=""/>
+      <Unknown index="774" dependencies=""/>
+      <Unknown index="775" dependencies=""/>
+      <Unknown index="776" dependencies="1"/>
+      <Unknown index="777" dependencies=""/>
+      <Unknown index="778" dependencies=""/>
+      <Unknown index="779" dependencies=""/>
+      <Unknown index="780" dependencies="1"/>
+      <Unknown index="781" dependencies=""/>
+      <Unknown index="782" dependencies=""/>
+      <Unknown index="783" dependencies=""/>
+      <Unknown index="784" dependencies="1"/>
+      <Unknown index="785" dependencies=""/>
+      <Unknown index="786" dependencies=""/>
+      <Unknown index="787" dependencies=""/>
+      <Unknown index="788" dependencies="1"/>
+      <Unknown index="789" dependencies=""/>
+      <Unknown index="790" dependencies=""/>
+      <Unknown index="791" dependencies=""/>
+      <Unknown index="792" dependencies="1"/>
+      <Unknown index="793" dependencies=""/>
+      <Unknown index="794" dependencies=""/>
+      <Unknown index="795" dependencies=""/>
+      <Unknown index="796" dependencies="1"/>
+      <Unknown index="797" dependencies=""/>
+      <Unknown index="798" dependencies=""/>
+      <Unknown index="799" dependencies=""/>
+      <Unknown index="800" dependencies="1"/>
+      <Unknown index="801" dependencies=""/>
+      <Unknown index="802" dependencies=""/>
+      <Unknown index="803" dependencies=""/>
+      <Unknown index="804" dependencies="1"/>
+      <Unknown index="805" dependencies=""/>
+      <Unknown index="806" dependencies=""/>
+      <Unknown index="807" dependencies=""/>
+      <Unknown index="808" dependencies="1"/>
+      <Unknown index="809" dependencies=""/>
+      <Unknown index="810" dependencies=""/>
+      <Unknown index="811" dependencies=""/>
+      <Unknown index="812" dependencies="1"/>
+      <Unknown index="813" dependencies=""/>
+      <Unknown index="814" dependencies=""/>
+      <Unknown index="815" dependencies=""/>
+      <Unknown index="816" dependencies="1"/>
+      <Unknown index="817" dependencies=""/>
+      <Unknown index="818" dependencies=""/>
+      <Unknown index="819" dependencies=""/>
+      <Unknown index="820" dependencies="1"/>
+      <Unknown index="821" dependencies=""/>
+      <Unknown index="822" dependencies=""/>
+      <Unknown index="823" dependencies=""/>
+      <Unknown index="824" dependencies="1"/>
+      <Unknown index="825" dependencies=""/>
+      <Unknown index="826" dependencies=""/>
+      <Unknown index="827" dependencies=""/>
+      <Unknown index="828" dependencies="1"/>
+      <Unknown index="829" dependencies=""/>
+      <Unknown index="830" dependencies=""/>
+      <Unknown index="831" dependencies=""/>
+      <Unknown index="832" dependencies="1"/>
+      <Unknown index="833" dependencies=""/>
+      <Unknown index="834" dependencies=""/>
+      <Unknown index="835" dependencies=""/>
+      <Unknown index="836" dependencies="1"/>
+      <Unknown index="837" dependencies=""/>
+      <Unknown index="838" dependencies=""/>
+      <Unknown index="839" dependencies=""/>
+      <Unknown index="840" dependencies="1"/>
+      <Unknown index="841" dependencies=""/>
+      <Unknown index="842" dependencies=""/>
+      <Unknown index="843" dependencies=""/>
+      <Unknown index="844" dependencies="1"/>
+      <Unknown index="845" dependencies=""/>
+      <Unknown index="846" dependencies=""/>
+      <Unknown index="847" dependencies=""/>
+      <Unknown index="848" dependencies="1"/>
+      <Unknown index="849" dependencies=""/>
+      <Unknown index="850" dependencies=""/>
+      <Unknown index="851" dependencies=""/>
+      <Unknown index="852" dependencies="1"/>
+      <Unknown index="853" dependencies=""/>
+      <Unknown index="854" dependencies=""/>
+      <Unknown index="855" dependencies=""/>
+      <Unknown index="856" dependencies="1"/>
+      <Unknown index="857" dependencies=""/>
+      <Unknown index="858" dependencies=""/>
+      <Unknown index="859" dependencies=""/>
+      <Unknown index="860" dependencies="1"/>
+      <Unknown index="861" dependencies=""/>
+      <Unknown index="862" dependencies=""/>
+      <Unknown index="863" dependencies=""/>
+      <Unknown index="864" dependencies="1"/>
+      <Unknown index="865" dependencies=""/>
+      <Unknown index="866" dependencies=""/>
+      <Unknown index="867" dependencies=""/>
+      <Unknown index="868" dependencies="1"/>
+      <Unknown index="869" dependencies=""/>
+      <Unknown index="870" dependencies=""/>
+      <Unknown index="871" dependencies=""/>
+      <Unknown index="872" dependencies="1"/>
+      <Unknown index="873" dependencies=""/>
+      <Unknown index="874" dependencies=""/>
+      <Unknown index="875" dependencies=""/>
+      <Unknown index="876" dependencies="1"/>
+      <Unknown index="877" dependencies=""/>
+      <Unknown index="878" dependencies=""/>
+      <Unknown index="879" dependencies=""/>
+      <Unknown index="880" dependencies="1"/>
+      <Unknown index="881" dependencies=""/>
+      <Unknown index="882" dependencies=""/>
+      <Unknown index="883" dependencies=""/>
+      <Unknown index="884" dependencies="1"/>
+      <Unknown index="885" dependencies=""/>
+      <Unknown index="886" dependencies=""/>
+      <Unknown index="887" dependencies=""/>
+      <Unknown index="888" dependencies="1"/>
+      <Unknown index="889" dependencies=""/>
+      <Unknown index="890" dependencies=""/>
+      <Unknown index="891" dependencies=""/>
+      <Unknown index="892" dependencies="1"/>
+      <Unknown index="893" dependencies=""/>
+      <Unknown index="894" dependencies=""/>
+      <Unknown index="895" dependencies=""/>
+      <Unknown index="896" dependencies="1"/>
+      <Unknown index="897" dependencies=""/>
+      <Unknown index="898" dependencies=""/>
+      <Unknown index="899" dependencies=""/>
+      <Unknown index="900" dependencies="1"/>
+      <Unknown index="901" dependencies=""/>
+      <Unknown index="902" dependencies=""/>
+      <Unknown index="903" dependencies=""/>
+      <Unknown index="904" dependencies="1"/>
+      <Unknown index="905" dependencies=""/>
+      <Unknown index="906" dependencies=""/>
+      <Unknown index="907" dependencies=""/>
+      <Unknown index="908" dependencies="1"/>
+      <Unknown index="909" dependencies=""/>
+      <Unknown index="910" dependencies=""/>
+      <Unknown index="911" dependencies=""/>
+      <Unknown index="912" dependencies="1"/>
+      <Unknown index="913" dependencies=""/>
+      <Unknown index="914" dependencies=""/>
+      <Unknown index="915" dependencies=""/>
+      <Unknown index="916" dependencies="1"/>
+      <Unknown index="917" dependencies=""/>
+      <Unknown index="918" dependencies=""/>
+      <Unknown index="919" dependencies=""/>
+      <Unknown index="920" dependencies="1"/>
+      <Unknown index="921" dependencies=""/>
+      <Unknown index="922" dependencies=""/>
+      <Unknown index="923" dependencies=""/>
+      <Unknown index="924" dependencies="1"/>
+      <Unknown index="925" dependencies=""/>
+      <Unknown index="926" dependencies=""/>
+      <Unknown index="927" dependencies=""/>
+      <Unknown index="928" dependencies="1"/>
+      <Unknown index="929" dependencies=""/>
+      <Unknown index="930" dependencies=""/>
+      <Unknown index="931" dependencies=""/>
+      <Unknown index="932" dependencies="1"/>
+      <Unknown index="933" dependencies=""/>
+      <Unknown index="934" dependencies=""/>
+      <Unknown index="935" dependencies=""/>
+      <Unknown index="936" dependencies="1"/>
+      <Unknown index="937" dependencies=""/>
+      <Unknown index="938" dependencies=""/>
+      <Unknown index="939" dependencies=""/>
+      <Unknown index="940" dependencies="1"/>
+      <Unknown index="941" dependencies=""/>
+      <Unknown index="942" dependencies=""/>
+      <Unknown index="943" dependencies=""/>
+      <Unknown index="944" dependencies="1"/>
+      <Unknown index="945" dependencies=""/>
+      <Unknown index="946" dependencies=""/>
+      <Unknown index="947" dependencies=""/>
+      <Unknown index="948" dependencies="1"/>
+      <Unknown index="949" dependencies=""/>
+      <Unknown index="950" dependencies=""/>
+      <Unknown index="951" dependencies=""/>
+      <Unknown index="952" dependencies="1"/>
+      <Unknown index="953" dependencies=""/>
+      <Unknown index="954" dependencies=""/>
+      <Unknown index="955" dependencies=""/>
+      <Unknown index="956" dependencies="1"/>
+      <Unknown index="957" dependencies=""/>
+      <Unknown index="958" dependencies=""/>
+      <Unknown index="959" dependencies=""/>
+      <Unknown index="960" dependencies="1"/>
+      <Unknown index="961" dependencies=""/>
+      <Unknown index="962" dependencies=""/>
+      <Unknown index="963" dependencies=""/>
+      <Unknown index="964" dependencies="1"/>
+      <Unknown index="965" dependencies=""/>
+      <Unknown index="966" dependencies=""/>
+      <Unknown index="967" dependencies=""/>
+      <Unknown index="968" dependencies="1"/>
+      <Unknown index="969" dependencies=""/>
+      <Unknown index="970" dependencies=""/>
+      <Unknown index="971" dependencies=""/>
+      <Unknown index="972" dependencies="1"/>
+      <Unknown index="973" dependencies=""/>
+      <Unknown index="974" dependencies=""/>
+      <Unknown index="975" dependencies=""/>
+      <Unknown index="976" dependencies="1"/>
+      <Unknown index="977" dependencies=""/>
+      <Unknown index="978" dependencies=""/>
+      <Unknown index="979" dependencies=""/>
+      <Unknown index="980" dependencies="1"/>
+      <Unknown index="981" dependencies=""/>
+      <Unknown index="982" dependencies=""/>
+      <Unknown index="983" dependencies=""/>
+      <Unknown index="984" dependencies="1"/>
+      <Unknown index="985" dependencies=""/>
+      <Unknown index="986" dependencies=""/>
+      <Unknown index="987" dependencies=""/>
+      <Unknown index="988" dependencies="1"/>
+      <Unknown index="989" dependencies=""/>
+      <Unknown index="990" dependencies=""/>
+      <Unknown index="991" dependencies=""/>
+      <Unknown index="992" dependencies="1"/>
+      <Unknown index="993" dependencies=""/>
+      <Unknown index="994" dependencies=""/>
+      <Unknown index="995" dependencies=""/>
+      <Unknown index="996" dependencies="1"/>
+      <Unknown index="997" dependencies=""/>
+      <Unknown index="998" dependencies=""/>
+      <Unknown index="999" dependencies=""/>
+      <Unknown index="1000" dependencies="1"/>
+      <Unknown index="1001" dependencies=""/>
+      <Unknown index="1002" dependencies=""/>
+      <Unknown index="1003" dependencies=""/>
+      <Unknown index="1004" dependencies="1"/>
+      <Unknown index="1005" dependencies=""/>
+      <Unknown index="1006" dependencies=""/>
+      <Unknown index="1007" dependencies=""/>
+      <Unknown index="1008" dependencies="1"/>
+      <Unknown index="1009" dependencies=""/>
+      <Unknown index="1010" dependencies=""/>
+      <Unknown index="1011" dependencies=""/>
+      <Unknown index="1012" dependencies="1"/>
+      <Unknown index="1013" dependencies=""/>
+      <Unknown index="1014" dependencies=""/>
+      <Unknown index="1015" dependencies=""/>
+      <Unknown index="1016" dependencies="1"/>
+      <Unknown index="1017" dependencies=""/>
+      <Unknown index="1018" dependencies=""/>
+      <Unknown index="1019" dependencies=""/>
+      <Unknown index="1020" dependencies="1"/>
+      <Unknown index="1021" dependencies=""/>
+      <Unknown index="1022" dependencies=""/>
+      <Unknown index="1023" dependencies=""/>
+      <Unknown index="1024" dependencies="1"/>
+      <Unknown index="1025" dependencies=""/>
+      <Unknown index="1026" dependencies=""/>
+      <Unknown index="1027" dependencies=""/>
+      <Unknown index="1028" dependencies="1"/>
+      <Unknown index="1029" dependencies=""/>
+      <Unknown index="1030" dependencies=""/>
+      <Unknown index="1031" dependencies=""/>
+      <Unknown index="1032" dependencies="1"/>
+      <Unknown index="1033" dependencies=""/>
+      <Unknown index="1034" dependencies=""/>
+      <Unknown index="1035" dependencies=""/>
+      <Unknown index="1036" dependencies="1"/>
+      <Unknown index="1037" dependencies=""/>
+      <Unknown index="1038" dependencies=""/>
+      <Unknown index="1039" dependencies=""/>
+      <Unknown index="1040" dependencies="1"/>
+      <Unknown index="1041" dependencies=""/>
+      <Unknown index="1042" dependencies=""/>
+      <Unknown index="1043" dependencies=""/>
+      <Unknown index="1044" dependencies="1"/>
+      <Unknown index="1045" dependencies=""/>
+      <Unknown index="1046" dependencies=""/>
+      <Unknown index="1047" dependencies=""/>
+      <Unknown index="1048" dependencies="1"/>
+      <Unknown index="1049" dependencies=""/>
+      <Unknown index="1050" dependencies=""/>
+      <Unknown index="1051" dependencies=""/>
+      <Unknown index="1052" dependencies="1"/>
+      <Unknown index="1053" dependencies=""/>
+      <Unknown index="1054" dependencies=""/>
+      <Unknown index="1055" dependencies=""/>
+      <Unknown index="1056" dependencies="1"/>
+      <Unknown index="1057" dependencies=""/>
+      <Unknown index="1058" dependencies=""/>
+      <Unknown index="1059" dependencies=""/>
+      <Unknown index="1060" dependencies="1"/>
+      <Unknown index="1061" dependencies=""/>
+      <Unknown index="1062" dependencies=""/>
+      <Unknown index="1063" dependencies=""/>
+      <Unknown index="1064" dependencies="1"/>
+      <Unknown index="1065" dependencies=""/>
+      <Unknown index="1066" dependencies=""/>
+      <Unknown index="1067" dependencies=""/>
+      <Unknown index="1068" dependencies="1"/>
+      <Unknown index="1069" dependencies=""/>
+      <Unknown index="1070" dependencies=""/>
+      <Unknown index="1071" dependencies=""/>
+      <Unknown index="1072" dependencies="1"/>
+      <Unknown index="1073" dependencies=""/>
+      <Unknown index="1074" dependencies=""/>
+      <Unknown index="1075" dependencies=""/>
+      <Unknown index="1076" dependencies="1"/>
+      <Unknown index="1077" dependencies=""/>
+      <Unknown index="1078" dependencies=""/>
+      <Unknown index="1079" dependencies=""/>
+      <Unknown index="1080" dependencies="1"/>
+      <Unknown index="1081" dependencies=""/>
+      <Unknown index="1082" dependencies=""/>
+      <Unknown index="1083" dependencies=""/>
+      <Unknown index="1084" dependencies="1"/>
+      <Unknown index="1085" dependencies=""/>
+      <Unknown index="1086" dependencies=""/>
+      <Unknown index="1087" dependencies=""/>
+      <Unknown index="1088" dependencies="1"/>
+      <Unknown index="1089" dependencies=""/>
+      <Unknown index="1090" dependencies=""/>
+      <Unknown index="1091" dependencies=""/>
+      <Unknown index="1092" dependencies="1"/>
+      <Unknown index="1093" dependencies=""/>
+      <Unknown index="1094" dependencies=""/>
+      <Unknown index="1095" dependencies=""/>
+      <Unknown index="1096" dependencies="1"/>
+      <Unknown index="1097" dependencies=""/>
+      <Unknown index="1098" dependencies=""/>
+      <Unknown index="1099" dependencies=""/>
+      <Unknown index="1100" dependencies="1"/>
+      <Unknown index="1101" dependencies=""/>
+      <Unknown index="1102" dependencies=""/>
+      <Unknown index="1103" dependencies=""/>
+      <Unknown index="1104" dependencies="1"/>
+      <Unknown index="1105" dependencies=""/>
+      <Unknown index="1106" dependencies=""/>
+      <Unknown index="1107" dependencies=""/>
+      <Unknown index="1108" dependencies="1"/>
+      <Unknown index="1109" dependencies=""/>
+      <Unknown index="1110" dependencies=""/>
+      <Unknown index="1111" dependencies=""/>
+      <Unknown index="1112" dependencies="1"/>
+      <Unknown index="1113" dependencies=""/>
+      <Unknown index="1114" dependencies=""/>
+      <Unknown index="1115" dependencies=""/>
+      <Unknown index="1116" dependencies="1"/>
+      <Unknown index="1117" dependencies=""/>
+      <Unknown index="1118" dependencies=""/>
+      <Unknown index="1119" dependencies=""/>
+      <Unknown index="1120" dependencies="1"/>
+      <Unknown index="1121" dependencies=""/>
+      <Unknown index="1122" dependencies=""/>
+      <Unknown index="1123" dependencies=""/>
+      <Unknown index="1124" dependencies="1"/>
+      <Unknown index="1125" dependencies=""/>
+      <Unknown index="1126" dependencies=""/>
+      <Unknown index="1127" dependencies=""/>
+      <Unknown index="1128" dependencies="1"/>
+      <Unknown index="1129" dependencies=""/>
+      <Unknown index="1130" dependencies=""/>
+      <Unknown index="1131" dependencies=""/>
+      <Unknown index="1132" dependencies="1"/>
+      <Unknown index="1133" dependencies=""/>
+      <Unknown index="1134" dependencies=""/>
+      <Unknown index="1135" dependencies=""/>
+      <Unknown index="1136" dependencies="1"/>
+      <Unknown index="1137" dependencies=""/>
+      <Unknown index="1138" dependencies=""/>
+      <Unknown index="1139" dependencies=""/>
+      <Unknown index="1140" dependencies="1"/>
+      <Unknown index="1141" dependencies=""/>
+      <Unknown index="1142" dependencies=""/>
+      <Unknown index="1143" dependencies=""/>
+      <Unknown index="1144" dependencies="1"/>
+      <Unknown index="1145" dependencies=""/>
+      <Unknown index="1146" dependencies=""/>
+      <Unknown index="1147" dependencies=""/>
+      <Unknown index="1148" dependencies="1"/>
+      <Unknown index="1149" dependencies=""/>
+      <Unknown index="1150" dependencies=""/>
+      <Unknown index="1151" dependencies=""/>
+      <Unknown index="1152" dependencies="1"/>
+      <Unknown index="1153" dependencies=""/>
+      <Unknown index="1154" dependencies=""/>
+      <Unknown index="1155" dependencies=""/>
+      <Unknown index="1156" dependencies="1"/>
+      <Unknown index="1157" dependencies=""/>
+      <Unknown index="1158" dependencies=""/>
+      <Unknown index="1159" dependencies=""/>
+      <Unknown index="1160" dependencies="1"/>
+      <Unknown index="1161" dependencies=""/>
+      <Unknown index="1162" dependencies=""/>
+      <Unknown index="1163" dependencies=""/>
+      <Unknown index="1164" dependencies="1"/>
+      <Unknown index="1165" dependencies=""/>
+      <Unknown index="1166" dependencies=""/>
+      <Unknown index="1167" dependencies=""/>
+      <Unknown index="1168" dependencies="1"/>
+      <Unknown index="1169" dependencies=""/>
+      <Unknown index="1170" dependencies=""/>
+      <Unknown index="1171" dependencies=""/>
+      <Unknown index="1172" dependencies="1"/>
+      <Unknown index="1173" dependencies=""/>
+      <Unknown index="1174" dependencies=""/>
+      <Unknown index="1175" dependencies=""/>
+      <Unknown index="1176" dependencies="1"/>
+      <Unknown index="1177" dependencies=""/>
+      <Unknown index="1178" dependencies=""/>
+      <Unknown index="1179" dependencies=""/>
+      <Unknown index="1180" dependencies="1"/>
+      <Unknown index="1181" dependencies=""/>
+      <Unknown index="1182" dependencies=""/>
+      <Unknown index="1183" dependencies=""/>
+      <Unknown index="1184" dependencies="1"/>
+      <Unknown index="1185" dependencies=""/>
+      <Unknown index="1186" dependencies=""/>
+      <Unknown index="1187" dependencies=""/>
+      <Unknown index="1188" dependencies="1"/>
+      <Unknown index="1189" dependencies=""/>
+      <Unknown index="1190" dependencies=""/>
+      <Unknown index="1191" dependencies=""/>
+      <Unknown index="1192" dependencies="1"/>
+      <Unknown index="1193" dependencies=""/>
+      <Unknown index="1194" dependencies=""/>
+      <Unknown index="1195" dependencies=""/>
+      <Unknown index="1196" dependencies="1"/>
+      <Unknown index="1197" dependencies=""/>
+      <Unknown index="1198" dependencies=""/>
+      <Unknown index="1199" dependencies=""/>
+      <Unknown index="1200" dependencies="1"/>
+      <Unknown index="1201" dependencies=""/>
+      <Unknown index="1202" dependencies=""/>
+      <Unknown index="1203" dependencies=""/>
+      <Unknown index="1204" dependencies="1"/>
+      <Unknown index="1205" dependencies=""/>
+      <Unknown index="1206" dependencies=""/>
+      <Unknown index="1207" dependencies=""/>
+      <Unknown index="1208" dependencies="1"/>
+      <Unknown index="1209" dependencies=""/>
+      <Unknown index="1210" dependencies=""/>
+      <Unknown index="1211" dependencies=""/>
+      <Unknown index="1212" dependencies="1"/>
+      <Unknown index="1213" dependencies=""/>
+      <Unknown index="1214" dependencies=""/>
+      <Unknown index="1215" dependencies=""/>
+      <Unknown index="1216" dependencies="1"/>
+      <Unknown index="1217" dependencies=""/>
+      <Unknown index="1218" dependencies=""/>
+      <Unknown index="1219" dependencies=""/>
+      <Unknown index="1220" dependencies="1"/>
+      <Unknown index="1221" dependencies=""/>
+      <Unknown index="1222" dependencies=""/>
+      <Unknown index="1223" dependencies=""/>
+      <Unknown index="1224" dependencies="1"/>
+      <Unknown index="1225" dependencies=""/>
+      <Unknown index="1226" dependencies=""/>
+      <Unknown index="1227" dependencies=""/>
+      <Unknown index="1228" dependencies="1"/>
+      <Unknown index="1229" dependencies=""/>
+      <Unknown index="1230" dependencies=""/>
+      <Unknown index="1231" dependencies=""/>
+      <Unknown index="1232" dependencies="1"/>
+      <Unknown index="1233" dependencies=""/>
+      <Unknown index="1234" dependencies=""/>
+      <Unknown index="1235" dependencies=""/>
+      <Unknown index="1236" dependencies="1"/>
+      <Unknown index="1237" dependencies=""/>
+      <Unknown index="1238" dependencies=""/>
+      <Unknown index="1239" dependencies=""/>
+      <Unknown index="1240" dependencies="1"/>
+      <Unknown index="1241" dependencies=""/>
+      <Unknown index="1242" dependencies=""/>
+      <Unknown index="1243" dependencies=""/>
+      <Unknown index="1244" dependencies="1"/>
+      <Unknown index="1245" dependencies=""/>
+      <Unknown index="1246" dependencies=""/>
+      <Unknown index="1247" dependencies=""/>
+      <Unknown index="1248" dependencies="1"/>
+      <Unknown index="1249" dependencies=""/>
+      <Unknown index="1250" dependencies=""/>
+      <Unknown index="1251" dependencies=""/>
+      <Unknown index="1252" dependencies="1"/>
+      <Unknown index="1253" dependencies=""/>
+      <Unknown index="1254" dependencies=""/>
+      <Unknown index="1255" dependencies=""/>
+      <Unknown index="1256" dependencies="1"/>
+      <Unknown index="1257" dependencies=""/>
+      <Unknown index="1258" dependencies=""/>
+      <Unknown index="1259" dependencies=""/>
+      <Unknown index="1260" dependencies="1"/>
+      <Unknown index="1261" dependencies=""/>
+      <Unknown index="1262" dependencies=""/>
+      <Unknown index="1263" dependencies=""/>
+      <Unknown index="1264" dependencies="1"/>
+      <Unknown index="1265" dependencies=""/>
+      <Unknown index="1266" dependencies=""/>
+      <Unknown index="1267" dependencies=""/>
+      <Unknown index="1268" dependencies="1"/>
+      <Unknown index="1269" dependencies=""/>
+      <Unknown index="1270" dependencies=""/>
+      <Unknown index="1271" dependencies=""/>
+      <Unknown index="1272" dependencies="1"/>
+      <Unknown index="1273" dependencies=""/>
+      <Unknown index="1274" dependencies=""/>
+      <Unknown index="1275" dependencies=""/>
+      <Unknown index="1276" dependencies="1"/>
+      <Unknown index="1277" dependencies=""/>
+      <Unknown index="1278" dependencies=""/>
+      <Unknown index="1279" dependencies=""/>
+      <Unknown index="1280" dependencies="1"/>
+      <Unknown index="1281" dependencies=""/>
+      <Unknown index="1282" dependencies=""/>
+      <Unknown index="1283" dependencies=""/>
+      <Unknown index="1284" dependencies="1"/>
+      <Unknown index="1285" dependencies=""/>
+      <Unknown index="1286" dependencies=""/>
+      <Unknown index="1287" dependencies=""/>
+      <Unknown index="1288" dependencies="1"/>
+      <Unknown index="1289" dependencies=""/>
+      <Unknown index="1290" dependencies=""/>
+      <Unknown index="1291" dependencies=""/>
+      <Unknown index="1292" dependencies="1"/>
+      <Unknown index="1293" dependencies=""/>
+      <Unknown index="1294" dependencies=""/>
+      <Unknown index="1295" dependencies=""/>
+      <Unknown index="1296" dependencies="1"/>
+      <Unknown index="1297" dependencies=""/>
+      <Unknown index="1298" dependencies=""/>
+      <Unknown index="1299" dependencies=""/>
+      <Unknown index="1300" dependencies="1"/>
+      <Unknown index="1301" dependencies=""/>
+      <Unknown index="1302" dependencies=""/>
+      <Unknown index="1303" dependencies=""/>
+      <Unknown index="1304" dependencies=""/>
+      <Unknown index="1305" dependencies=""/>
+      <Unknown index="1306" dependencies=""/>
+      <Unknown index="1307" dependencies=""/>
+      <Unknown index="1308" dependencies=""/>
+      <Unknown index="1309" dependencies=""/>
+      <Unknown index="1310" dependencies=""/>
+      <Unknown index="1311" dependencies=""/>
+      <Unknown index="1312" dependencies=""/>
+      <Unknown index="1313" dependencies=""/>
+      <Unknown index="1314" dependencies=""/>
+      <Unknown index="1315" dependencies=""/>
+      <Unknown index="1316" dependencies=""/>
+      <Unknown index="1317" dependencies=""/>
+      <Unknown index="1318" dependencies=""/>
+      <Unknown index="1319" dependencies=""/>
+      <Unknown index="1320" dependencies=""/>
+      <Unknown index="1321" dependencies=""/>
+      <Unknown index="1322" dependencies=""/>
+      <Unknown index="1323" dependencies=""/>
+      <Unknown index="1324" dependencies=""/>
+      <Unknown index="1325" dependencies=""/>
+      <Unknown index="1326" dependencies=""/>
+      <Unknown index="1327" dependencies=""/>
+      <Unknown index="1328" dependencies=""/>
+      <Unknown index="1329" dependencies=""/>
+      <Unknown index="1330" dependencies=""/>
+      <Unknown index="1331" dependencies=""/>
+      <Unknown index="1332" dependencies=""/>
+      <Unknown index="1333" dependencies=""/>
+      <Unknown index="1334" dependencies=""/>
+      <Unknown index="1335" dependencies=""/>
+      <Unknown index="1336" dependencies=""/>
+      <Unknown index="1337" dependencies=""/>
+      <Unknown index="1338" dependencies=""/>
+      <Unknown index="1339" dependencies=""/>
+      <Unknown index="1340" dependencies=""/>
+      <Unknown index="1341" dependencies=""/>
+      <Unknown index="1342" dependencies=""/>
+      <Unknown index="1343" dependencies=""/>
+      <Unknown index="1344" dependencies=""/>
+      <Unknown index="1345" dependencies=""/>
+      <Unknown index="1346" dependencies=""/>
+      <Unknown index="1347" dependencies=""/>
+      <Unknown index="1348" dependencies=""/>
+      <Unknown index="1349" dependencies=""/>
+      <Unknown index="1350" dependencies=""/>
+      <Unknown index="1351" dependencies=""/>
+      <Unknown index="1352" dependencies=""/>
+      <Unknown index="1353" dependencies=""/>
+      <Unknown index="1354" dependencies=""/>
+      <Unknown index="1355" dependencies=""/>
+      <Unknown index="1356" dependencies=""/>
+      <Unknown index="1357" dependencies=""/>
+      <Unknown index="1358" dependencies=""/>
+      <Unknown index="1359" dependencies=""/>
+      <Unknown index="1360" dependencies=""/>
+      <Unknown index="1361" dependencies=""/>
+      <Unknown index="1362" dependencies=""/>
+      <Unknown index="1363" dependencies=""/>
+      <Unknown index="1364" dependencies=""/>
+      <Unknown index="1365" dependencies=""/>
+      <Unknown index="1366" dependencies=""/>
+      <Unknown index="1367" dependencies=""/>
+      <Unknown index="1368" dependencies=""/>
+      <Unknown index="1369" dependencies=""/>
+      <Unknown index="1370" dependencies=""/>
+      <Unknown index="1371" dependencies=""/>
+      <Unknown index="1372" dependencies=""/>
+      <Unknown index="1373" dependencies=""/>
+      <Unknown index="1374" dependencies=""/>
+      <Unknown index="1375" dependencies=""/>
+      <Unknown index="1376" dependencies=""/>
+      <Unknown index="1377" dependencies=""/>
+      <Unknown index="1378" dependencies=""/>
+      <Unknown index="1379" dependencies=""/>
+      <Unknown index="1380" dependencies=""/>
+      <Unknown index="1381" dependencies=""/>
+      <Unknown index="1382" dependencies=""/>
+      <Unknown index="1383" dependencies=""/>
+      <Unknown index="1384" dependencies=""/>
+      <Unknown index="1385" dependencies=""/>
+      <Unknown index="1386" dependencies=""/>
+      <Unknown index="1387" dependencies=""/>
+      <Unknown index="1388" dependencies=""/>
+      <Unknown index="1389" dependencies=""/>
+      <Unknown index="1390" dependencies=""/>
+      <Unknown index="1391" dependencies=""/>
+      <Unknown index="1392" dependencies=""/>
+      <Unknown index="1393" dependencies=""/>
+      <Unknown index="1394" dependencies=""/>
+      <Unknown index="1395" dependencies=""/>
+      <Unknown index="1396" dependencies=""/>
+      <Unknown index="1397" dependencies=""/>
+      <Unknown index="1398" dependencies=""/>
+      <Unknown index="1399" dependencies=""/>
+      <Unknown index="1400" dependencies=""/>
+      <Unknown index="1401" dependencies=""/>
+      <Unknown index="1402" dependencies=""/>
+      <Unknown index="1403" dependencies=""/>
+      <Unknown index="1404" dependencies=""/>
+      <Unknown index="1405" dependencies=""/>
+      <Unknown index="1406" dependencies=""/>
+      <Unknown index="1407" dependencies=""/>
+      <Unknown index="1408" dependencies=""/>
+      <Unknown index="1409" dependencies=""/>
+      <Unknown index="1410" dependencies=""/>
+      <Unknown index="1411" dependencies=""/>
+      <Unknown index="1412" dependencies=""/>
+      <Unknown index="1413" dependencies=""/>
+      <Unknown index="1414" dependencies=""/>
+      <Unknown index="1415" dependencies=""/>
+      <Unknown index="1416" dependencies=""/>
+      <Unknown index="1417" dependencies=""/>
+      <Unknown index="1418" dependencies=""/>
+      <Unknown index="1419" dependencies=""/>
+      <Unknown index="1420" dependencies=""/>
+      <Unknown index="1421" dependencies=""/>
+      <Unknown index="1422" dependencies=""/>
+      <Unknown index="1423" dependencies=""/>
+      <Unknown index="1424" dependencies=""/>
+      <Unknown index="1425" dependencies=""/>
+      <Unknown index="1426" dependencies=""/>
+      <Unknown index="1427" dependencies=""/>
+      <Unknown index="1428" dependencies=""/>
+      <Unknown index="1429" dependencies=""/>
+      <Unknown index="1430" dependencies=""/>
+      <Unknown index="1431" dependencies=""/>
+      <Unknown index="1432" dependencies=""/>
+      <Unknown index="1433" dependencies=""/>
+      <Unknown index="1434" dependencies=""/>
+      <Unknown index="1435" dependencies=""/>
+      <Unknown index="1436" dependencies=""/>
+      <Unknown index="1437" dependencies=""/>
+      <Unknown index="1438" dependencies=""/>
+      <Unknown index="1439" dependencies=""/>
+      <Unknown index="1440" dependencies=""/>
+      <Unknown index="1441" dependencies=""/>
+      <Unknown index="1442" dependencies=""/>
+      <Unknown index="1443" dependencies=""/>
+      <Unknown index="1444" dependencies=""/>
+      <Unknown index="1445" dependencies=""/>
+      <Unknown index="1446" dependencies=""/>
+      <Unknown index="1447" dependencies=""/>
+      <Unknown index="1448" dependencies=""/>
+      <Unknown index="1449" dependencies=""/>
+      <Unknown index="1450" dependencies=""/>
+      <Unknown index="1451" dependencies=""/>
+      <Unknown index="1452" dependencies=""/>
+      <Unknown index="1453" dependencies=""/>
+      <Unknown index="1454" dependencies=""/>
+      <Unknown index="1455" dependencies=""/>
+      <Unknown index="1456" dependencies=""/>
+      <Unknown index="1457" dependencies=""/>
+      <Unknown index="1458" dependencies=""/>
+      <Unknown index="1459" dependencies=""/>
+      <Unknown index="1460" dependencies=""/>
+      <Unknown index="1461" dependencies=""/>
+      <Unknown index="1462" dependencies=""/>
+      <Unknown index="1463" dependencies=""/>
+      <Unknown index="1464" dependencies=""/>
+      <Unknown index="1465" dependencies=""/>
+      <Unknown index="1466" dependencies=""/>
+      <Unknown index="1467" dependencies=""/>
+      <Unknown index="1468" dependencies=""/>
+      <Unknown index="1469" dependencies=""/>
+      <Unknown index="1470" dependencies=""/>
+      <Unknown index="1471" dependencies=""/>
+      <Unknown index="1472" dependencies=""/>
+      <Unknown index="1473" dependencies=""/>
+      <Unknown index="1474" dependencies=""/>
+      <Unknown index="1475" dependencies=""/>
+      <Unknown index="1476" dependencies=""/>
+      <Unknown index="1477" dependencies=""/>
+      <Unknown index="1478" dependencies=""/>
+      <Unknown index="1479" dependencies=""/>
+      <Unknown index="1480" dependencies=""/>
+      <Unknown index="1481" dependencies=""/>
+      <Unknown index="1482" dependencies=""/>
+      <Unknown index="1483" dependencies=""/>
+      <Unknown index="1484" dependencies=""/>
+      <Unknown index="1485" dependencies=""/>
+      <Unknown index="1486" dependencies=""/>
+      <Unknown index="1487" dependencies=""/>
+      <Unknown index="1488" dependencies=""/>
+      <Unknown index="1489" dependencies=""/>
+      <Unknown index="1490" dependencies=""/>
+      <Unknown index="1491" dependencies=""/>
+      <Unknown index="1492" dependencies=""/>
+      <Unknown index="1493" dependencies=""/>
+      <Unknown index="1494" dependencies=""/>
+      <Unknown index="1495" dependencies=""/>
+      <Unknown index="1496" dependencies=""/>
+      <Unknown index="1497" dependencies=""/>
+      <Unknown index="1498" dependencies=""/>
+      <Unknown index="1499" dependencies=""/>
+      <Unknown index="1500" dependencies=""/>
+      <Unknown index="1501" dependencies=""/>
+      <Unknown index="1502" dependencies=""/>
+      <Unknown index="1503" dependencies=""/>
+      <Unknown index="1504" dependencies=""/>
+      <Unknown index="1505" dependencies=""/>
+      <Unknown index="1506" dependencies=""/>
+      <Unknown index="1507" dependencies=""/>
+      <Unknown index="1508" dependencies=""/>
+      <Unknown index="1509" dependencies=""/>
+      <Unknown index="1510" dependencies=""/>
+      <Unknown index="1511" dependencies=""/>
+      <Unknown index="1512" dependencies=""/>
+      <Unknown index="1513" dependencies=""/>
+      <Unknown index="1514" dependencies=""/>
+      <Unknown index="1515" dependencies=""/>
+      <Unknown index="1516" dependencies=""/>
+      <Unknown index="1517" dependencies=""/>
+      <Unknown index="1518" dependencies=""/>
+      <Unknown index="1519" dependencies=""/>
+      <Unknown index="1520" dependencies=""/>
+      <Unknown index="1521" dependencies=""/>
+      <Unknown index="1522" dependencies=""/>
+      <Unknown index="1523" dependencies=""/>
+      <Unknown index="1524" dependencies=""/>
+      <Unknown index="1525" dependencies=""/>
+      <Unknown index="1526" dependencies=""/>
+      <Unknown index="1527" dependencies=""/>
+      <Unknown index="1528" dependencies=""/>
+      <Unknown index="1529" dependencies=""/>
+      <Unknown index="1530" dependencies=""/>
+      <Unknown index="1531" dependencies=""/>
+      <Unknown index="1532" dependencies=""/>
+      <Unknown index="1533" dependencies=""/>
+      <Unknown index="1534" dependencies=""/>
+      <Unknown index="1535" dependencies=""/>
+      <Unknown index="1536" dependencies=""/>
+      <Unknown index="1537" dependencies=""/>
+      <Unknown index="1538" dependencies=""/>
+      <Unknown index="1539" dependencies=""/>
+      <Unknown index="1540" dependencies=""/>
+      <Unknown index="1541" dependencies=""/>
+      <Unknown index="1542" dependencies=""/>
+      <Unknown index="1543" dependencies=""/>
+      <Unknown index="1544" dependencies=""/>
+      <Unknown index="1545" dependencies=""/>
+      <Unknown index="1546" dependencies=""/>
+      <Unknown index="1547" dependencies=""/>
+      <Unknown index="1548" dependencies=""/>
+      <Unknown index="1549" dependencies=""/>
+      <Unknown index="1550" dependencies=""/>
+      <Unknown index="1551" dependencies=""/>
+      <Unknown index="1552" dependencies=""/>
+      <Unknown index="1553" dependencies=""/>
+      <Unknown index="1554" dependencies=""/>
+      <Unknown index="1555" dependencies=""/>
+      <Unknown index="1556" dependencies=""/>
+      <Unknown index="1557" dependencies=""/>
+      <Unknown index="1558" dependencies=""/>
+      <Unknown index="1559" dependencies=""/>
+      <Unknown index="1560" dependencies=""/>
+      <Unknown index="1561" dependencies=""/>
+      <Unknown index="1562" dependencies=""/>
+      <Unknown index="1563" dependencies=""/>
+      <Unknown index="1564" dependencies=""/>
+      <Unknown index="1565" dependencies=""/>
+      <Unknown index="1566" dependencies=""/>
+      <Unknown index="1567" dependencies=""/>
+      <Unknown index="1568" dependencies=""/>
+      <Unknown index="1569" dependencies=""/>
+      <Unknown index="1570" dependencies=""/>
+      <Unknown index="1571" dependencies=""/>
+      <Unknown index="1572" dependencies=""/>
+      <Unknown index="1573" dependencies=""/>
+      <Unknown index="1574" dependencies=""/>
+      <Unknown index="1575" dependencies=""/>
+      <Unknown index="1576" dependencies=""/>
+      <Unknown index="1577" dependencies=""/>
+      <Unknown index="1578" dependencies=""/>
+      <Unknown index="1579" dependencies=""/>
+      <Unknown index="1580" dependencies=""/>
+      <Unknown index="1581" dependencies=""/>
+      <Unknown index="1582" dependencies=""/>
+      <Unknown index="1583" dependencies=""/>
+      <Unknown index="1584" dependencies=""/>
+      <Unknown index="1585" dependencies=""/>
+      <Unknown index="1586" dependencies=""/>
+      <Unknown index="1587" dependencies=""/>
+      <Unknown index="1588" dependencies=""/>
+      <Unknown index="1589" dependencies=""/>
+      <Unknown index="1590" dependencies=""/>
+      <Unknown index="1591" dependencies=""/>
+      <Unknown index="1592" dependencies=""/>
+      <Unknown index="1593" dependencies=""/>
+      <Unknown index="1594" dependencies=""/>
+      <Unknown index="1595" dependencies=""/>
+      <Unknown index="1596" dependencies=""/>
+      <Unknown index="1597" dependencies=""/>
+      <Unknown index="1598" dependencies=""/>
+      <Unknown index="1599" dependencies=""/>
+      <Unknown index="1600" dependencies=""/>
+      <Unknown index="1601" dependencies=""/>
+      <Unknown index="1602" dependencies=""/>
+      <Unknown index="1603" dependencies=""/>
+      <Unknown index="1604" dependencies=""/>
+      <Unknown index="1605" dependencies=""/>
+      <Unknown index="1606" dependencies=""/>
+      <Unknown index="1607" dependencies=""/>
+      <Unknown index="1608" dependencies=""/>
+      <Unknown index="1609" dependencies=""/>
+      <Unknown index="1610" dependencies=""/>
+      <Unknown index="1611" dependencies=""/>
+      <Unknown index="1612" dependencies=""/>
+      <Unknown index="1613" dependencies=""/>
+      <Unknown index="1614" dependencies=""/>
+      <Unknown index="1615" dependencies=""/>
+      <Unknown index="1616" dependencies=""/>
+      <Unknown index="1617" dependencies=""/>
+      <Unknown index="1618" dependencies=""/>
+      <Unknown index="1619" dependencies=""/>
+      <Unknown index="1620" dependencies=""/>
+      <Unknown index="1621" dependencies=""/>
+      <Unknown index="1622" dependencies=""/>
+      <Unknown index="1623" dependencies=""/>
+      <Unknown index="1624" dependencies=""/>
+      <Unknown index="1625" dependencies=""/>
+      <Unknown index="1626" dependencies=""/>
+      <Unknown index="1627" dependencies=""/>
+      <Unknown index="1628" dependencies=""/>
+      <Unknown index="1629" dependencies=""/>
+      <Unknown index="1630" dependencies=""/>
+      <Unknown index="1631" dependencies=""/>
+      <Unknown index="1632" dependencies=""/>
+      <Unknown index="1633" dependencies=""/>
+      <Unknown index="1634" dependencies=""/>
+      <Unknown index="1635" dependencies=""/>
+      <Unknown index="1636" dependencies=""/>
+      <Unknown index="1637" dependencies=""/>
+      <Unknown index="1638" dependencies=""/>
+      <Unknown index="1639" dependencies=""/>
+      <Unknown index="1640" dependencies=""/>
+      <Unknown index="1641" dependencies=""/>
+      <Unknown index="1642" dependencies=""/>
+      <Unknown index="1643" dependencies=""/>
+      <Unknown index="1644" dependencies=""/>
+      <Unknown index="1645" dependencies=""/>
+      <Unknown index="1646" dependencies=""/>
+      <Unknown index="1647" dependencies=""/>
+      <Unknown index="1648" dependencies=""/>
+      <Unknown index="1649" dependencies=""/>
+      <Unknown index="1650" dependencies=""/>
+      <Unknown index="1651" dependencies=""/>
+      <Unknown index="1652" dependencies=""/>
+      <Unknown index="1653" dependencies=""/>
+      <Unknown index="1654" dependencies=""/>
+      <Unknown index="1655" dependencies=""/>
+      <Unknown index="1656" dependencies=""/>
+      <Unknown index="1657" dependencies=""/>
+      <Unknown index="1658" dependencies=""/>
+      <Unknown index="1659" dependencies=""/>
+      <Unknown index="1660" dependencies=""/>
+      <Unknown index="1661" dependencies=""/>
+      <Unknown index="1662" dependencies=""/>
+      <Unknown index="1663" dependencies=""/>
+      <Unknown index="1664" dependencies=""/>
+      <Unknown index="1665" dependencies=""/>
+      <Unknown index="1666" dependencies=""/>
+      <Unknown index="1667" dependencies=""/>
+      <Unknown index="1668" dependencies=""/>
+      <Unknown index="1669" dependencies=""/>
+      <Unknown index="1670" dependencies=""/>
+      <Unknown index="1671" dependencies=""/>
+      <Unknown index="1672" dependencies=""/>
+      <Unknown index="1673" dependencies=""/>
+      <Unknown index="1674" dependencies=""/>
+      <Unknown index="1675" dependencies=""/>
+      <Unknown index="1676" dependencies=""/>
+      <Unknown index="1677" dependencies=""/>
+      <Unknown index="1678" dependencies=""/>
+      <Unknown index="1679" dependencies=""/>
+      <Unknown index="1680" dependencies=""/>
+      <Unknown index="1681" dependencies=""/>
+      <Unknown index="1682" dependencies=""/>
+      <Unknown index="1683" dependencies=""/>
+      <Unknown index="1684" dependencies=""/>
+      <Unknown index="1685" dependencies=""/>
+      <Unknown index="1686" dependencies=""/>
+      <Unknown index="1687" dependencies=""/>
+      <Unknown index="1688" dependencies=""/>
+      <Unknown index="1689" dependencies=""/>
+      <Unknown index="1690" dependencies=""/>
+      <Unknown index="1691" dependencies=""/>
+      <Unknown index="1692" dependencies=""/>
+      <Unknown index="1693" dependencies=""/>
+      <Unknown index="1694" dependencies=""/>
+      <Unknown index="1695" dependencies=""/>
+      <Unknown index="1696" dependencies=""/>
+      <Unknown index="1697" dependencies=""/>
+      <Unknown index="1698" dependencies=""/>
+      <Unknown index="1699" dependencies=""/>
+      <Unknown index="1700" dependencies=""/>
+      <Unknown index="1701" dependencies=""/>
+      <Unknown index="1702" dependencies=""/>
+      <Unknown index="1703" dependencies=""/>
+      <Unknown index="1704" dependencies=""/>
+      <Unknown index="1705" dependencies=""/>
+      <Unknown index="1706" dependencies=""/>
+      <Unknown index="1707" dependencies=""/>
+      <Unknown index="1708" dependencies=""/>
+      <Unknown index="1709" dependencies=""/>
+      <Unknown index="1710" dependencies=""/>
+      <Unknown index="1711" dependencies=""/>
+      <Unknown index="1712" dependencies=""/>
+      <Unknown index="1713" dependencies=""/>
+      <Unknown index="1714" dependencies=""/>
+      <Unknown index="1715" dependencies=""/>
+      <Unknown index="1716" dependencies=""/>
+      <Unknown index="1717" dependencies=""/>
+      <Unknown index="1718" dependencies=""/>
+      <Unknown index="1719" dependencies=""/>
+      <Unknown index="1720" dependencies=""/>
+      <Unknown index="1721" dependencies=""/>
+      <Unknown index="1722" dependencies=""/>
+      <Unknown index="1723" dependencies=""/>
+      <Unknown index="1724" dependencies=""/>
+      <Unknown index="1725" dependencies=""/>
+      <Unknown index="1726" dependencies=""/>
+      <Unknown index="1727" dependencies=""/>
+      <Unknown index="1728" dependencies=""/>
+      <Unknown index="1729" dependencies=""/>
+      <Unknown index="1730" dependencies=""/>
+      <Unknown index="1731" dependencies=""/>
+      <Unknown index="1732" dependencies=""/>
+      <Unknown index="1733" dependencies=""/>
+      <Unknown index="1734" dependencies=""/>
+      <Unknown index="1735" dependencies=""/>
+      <Unknown index="1736" dependencies=""/>
+      <Unknown index="1737" dependencies=""/>
+      <Unknown index="1738" dependencies=""/>
+      <Unknown index="1739" dependencies=""/>
+      <Unknown index="1740" dependencies=""/>
+      <Unknown index="1741" dependencies=""/>
+      <Unknown index="1742" dependencies=""/>
+      <Unknown index="1743" dependencies=""/>
+      <Unknown index="1744" dependencies=""/>
+      <Unknown index="1745" dependencies=""/>
+      <Unknown index="1746" dependencies=""/>
+      <Unknown index="1747" dependencies=""/>
+      <Unknown index="1748" dependencies=""/>
+      <Unknown index="1749" dependencies=""/>
+      <Unknown index="1750" dependencies=""/>
+      <Unknown index="1751" dependencies=""/>
+      <Unknown index="1752" dependencies=""/>
+      <Unknown index="1753" dependencies=""/>
+      <Unknown index="1754" dependencies=""/>
+      <Unknown index="1755" dependencies=""/>
+      <Unknown index="1756" dependencies=""/>
+      <Unknown index="1757" dependencies=""/>
+      <Unknown index="1758" dependencies=""/>
+      <Unknown index="1759" dependencies=""/>
+      <Unknown index="1760" dependencies=""/>
+      <Unknown index="1761" dependencies=""/>
+      <Unknown index="1762" dependencies=""/>
+      <Unknown index="1763" dependencies=""/>
+      <Unknown index="1764" dependencies=""/>
+      <Unknown index="1765" dependencies=""/>
+      <Unknown index="1766" dependencies=""/>
+      <Unknown index="1767" dependencies=""/>
+      <Unknown index="1768" dependencies=""/>
+      <Unknown index="1769" dependencies=""/>
+      <Unknown index="1770" dependencies=""/>
+      <Unknown index="1771" dependencies=""/>
+      <Unknown index="1772" dependencies=""/>
+      <Unknown index="1773" dependencies=""/>
+      <Unknown index="1774" dependencies=""/>
+      <Unknown index="1775" dependencies=""/>
+      <Unknown index="1776" dependencies=""/>
+      <Unknown index="1777" dependencies=""/>
+      <Unknown index="1778" dependencies=""/>
+      <Unknown index="1779" dependencies=""/>
+      <Unknown index="1780" dependencies=""/>
+      <Unknown index="1781" dependencies=""/>
+      <Unknown index="1782" dependencies=""/>
+      <Unknown index="1783" dependencies=""/>
+      <Unknown index="1784" dependencies=""/>
+      <Unknown index="1785" dependencies=""/>
+      <Unknown index="1786" dependencies=""/>
+      <Unknown index="1787" dependencies=""/>
+      <Unknown index="1788" dependencies=""/>
+      <Unknown index="1789" dependencies=""/>
+      <Unknown index="1790" dependencies=""/>
+      <Unknown index="1791" dependencies=""/>
+      <Unknown index="1792" dependencies=""/>
+      <Unknown index="1793" dependencies=""/>
+      <Unknown index="1794" dependencies=""/>
+      <Unknown index="1795" dependencies=""/>
+      <Unknown index="1796" dependencies=""/>
+      <Unknown index="1797" dependencies=""/>
+      <Unknown index="1798" dependencies=""/>
+      <Unknown index="1799" dependencies=""/>
+      <Unknown index="1800" dependencies=""/>
+      <Unknown index="1801" dependencies=""/>
+      <Unknown index="1802" dependencies=""/>
+      <Unknown index="1803" dependencies=""/>
+      <Unknown index="1804" dependencies=""/>
+      <Unknown index="1805" dependencies=""/>
+      <Unknown index="1806" dependencies=""/>
+      <Unknown index="1807" dependencies=""/>
+      <Unknown index="1808" dependencies=""/>
+      <Unknown index="1809" dependencies=""/>
+      <Unknown index="1810" dependencies=""/>
+      <Unknown index="1811" dependencies=""/>
+      <Unknown index="1812" dependencies=""/>
+      <Unknown index="1813" dependencies=""/>
+      <Unknown index="1814" dependencies=""/>
+      <Unknown index="1815" dependencies=""/>
+      <Unknown index="1816" dependencies=""/>
+      <Unknown index="1817" dependencies=""/>
+      <Unknown index="1818" dependencies=""/>
+      <Unknown index="1819" dependencies=""/>
+      <Unknown index="1820" dependencies=""/>
+      <Unknown index="1821" dependencies=""/>
+      <Unknown index="1822" dependencies=""/>
+      <Unknown index="1823" dependencies=""/>
+      <Unknown index="1824" dependencies=""/>
+      <Unknown index="1825" dependencies=""/>
+      <Unknown index="1826" dependencies=""/>
+      <Unknown index="1827" dependencies=""/>
+      <Unknown index="1828" dependencies=""/>
+      <Unknown index="1829" dependencies=""/>
+      <Unknown index="1830" dependencies=""/>
+      <Unknown index="1831" dependencies=""/>
+      <Unknown index="1832" dependencies=""/>
+      <Unknown index="1833" dependencies=""/>
+      <Unknown index="1834" dependencies=""/>
+      <Unknown index="1835" dependencies=""/>
+      <Unknown index="1836" dependencies=""/>
+      <Unknown index="1837" dependencies=""/>
+      <Unknown index="1838" dependencies=""/>
+      <Unknown index="1839" dependencies=""/>
+      <Unknown index="1840" dependencies=""/>
+      <Unknown index="1841" dependencies=""/>
+      <Unknown index="1842" dependencies=""/>
+      <Unknown index="1843" dependencies=""/>
+      <Unknown index="1844" dependencies=""/>
+      <Unknown index="1845" dependencies=""/>
+      <Unknown index="1846" dependencies=""/>
+      <Unknown index="1847" dependencies=""/>
+      <Unknown index="1848" dependencies=""/>
+      <Unknown index="1849" dependencies=""/>
+      <Unknown index="1850" dependencies=""/>
+      <Unknown index="1851" dependencies=""/>
+      <Unknown index="1852" dependencies=""/>
+      <Unknown index="1853" dependencies=""/>
+      <Unknown index="1854" dependencies=""/>
+      <Unknown index="1855" dependencies=""/>
+      <Unknown index="1856" dependencies=""/>
+      <Unknown index="1857" dependencies=""/>
+      <Unknown index="1858" dependencies=""/>
+      <Unknown index="1859" dependencies=""/>
+      <Unknown index="1860" dependencies=""/>
+      <Unknown index="1861" dependencies=""/>
+      <Unknown index="1862" dependencies=""/>
+      <Unknown index="1863" dependencies=""/>
+      <Unknown index="1864" dependencies=""/>
+      <Unknown index="1865" dependencies=""/>
+      <Unknown index="1866" dependencies=""/>
+      <Unknown index="1867" dependencies=""/>
+      <Unknown index="1868" dependencies=""/>
+      <Unknown index="1869" dependencies=""/>
+      <Unknown index="1870" dependencies=""/>
+      <Unknown index="1871" dependencies=""/>
+      <Unknown index="1872" dependencies=""/>
+      <Unknown index="1873" dependencies=""/>
+      <Unknown index="1874" dependencies=""/>
+      <Unknown index="1875" dependencies=""/>
+      <Unknown index="1876" dependencies=""/>
+      <Unknown index="1877" dependencies=""/>
+      <Unknown index="1878" dependencies=""/>
+      <Unknown index="1879" dependencies=""/>
+      <Unknown index="1880" dependencies=""/>
+      <Unknown index="1881" dependencies=""/>
+      <Unknown index="1882" dependencies=""/>
+      <Unknown index="1883" dependencies=""/>
+      <Unknown index="1884" dependencies=""/>
+      <Unknown index="1885" dependencies=""/>
+      <Unknown index="1886" dependencies=""/>
+      <Unknown index="1887" dependencies=""/>
+      <Unknown index="1888" dependencies=""/>
+      <Unknown index="1889" dependencies=""/>
+      <Unknown index="1890" dependencies=""/>
+      <Unknown index="1891" dependencies=""/>
+      <Unknown index="1892" dependencies=""/>
+      <Unknown index="1893" dependencies=""/>
+      <Unknown index="1894" dependencies=""/>
+      <Unknown index="1895" dependencies=""/>
+      <Unknown index="1896" dependencies=""/>
+      <Unknown index="1897" dependencies=""/>
+      <Unknown index="1898" dependencies=""/>
+      <Unknown index="1899" dependencies=""/>
+      <Unknown index="1900" dependencies=""/>
+      <Unknown index="1901" dependencies=""/>
+      <Unknown index="1902" dependencies=""/>
+      <Unknown index="1903" dependencies=""/>
+      <Unknown index="1904" dependencies=""/>
+      <Unknown index="1905" dependencies=""/>
+      <Unknown index="1906" dependencies=""/>
+      <Unknown index="1907" dependencies=""/>
+      <Unknown index="1908" dependencies=""/>
+      <Unknown index="1909" dependencies=""/>
+      <Unknown index="1910" dependencies=""/>
+      <Unknown index="1911" dependencies=""/>
+      <Unknown index="1912" dependencies=""/>
+      <Unknown index="1913" dependencies=""/>
+      <Unknown index="1914" dependencies=""/>
+      <Unknown index="1915" dependencies=""/>
+      <Unknown index="1916" dependencies=""/>
+      <Unknown index="1917" dependencies=""/>
+      <Unknown index="1918" dependencies=""/>
+      <Unknown index="1919" dependencies=""/>
+      <Unknown index="1920" dependencies=""/>
+      <Unknown index="1921" dependencies=""/>
+      <Unknown index="1922" dependencies=""/>
+      <Unknown index="1923" dependencies=""/>
+      <Unknown index="1924" dependencies=""/>
+      <Unknown index="1925" dependencies=""/>
+      <Unknown index="1926" dependencies=""/>
+      <Unknown index="1927" dependencies=""/>
+      <Unknown index="1928" dependencies=""/>
+      <Unknown index="1929" dependencies=""/>
+      <Unknown index="1930" dependencies=""/>
+      <Unknown index="1931" dependencies=""/>
+      <Unknown index="1932" dependencies=""/>
+      <Unknown index="1933" dependencies=""/>
+      <Unknown index="1934" dependencies=""/>
+      <Unknown index="1935" dependencies=""/>
+      <Unknown index="1936" dependencies=""/>
+      <Unknown index="1937" dependencies=""/>
+      <Unknown index="1938" dependencies=""/>
+      <Unknown index="1939" dependencies=""/>
+      <Unknown index="1940" dependencies=""/>
+      <Unknown index="1941" dependencies=""/>
+      <Unknown index="1942" dependencies=""/>
+      <Unknown index="1943" dependencies=""/>
+      <Unknown index="1944" dependencies=""/>
+      <Unknown index="1945" dependencies=""/>
+      <Unknown index="1946" dependencies=""/>
+      <Unknown index="1947" dependencies=""/>
+      <Unknown index="1948" dependencies=""/>
+      <Unknown index="1949" dependencies=""/>
+      <Unknown index="1950" dependencies=""/>
+      <Unknown index="1951" dependencies=""/>
+      <Unknown index="1952" dependencies=""/>
+      <Unknown index="1953" dependencies=""/>
+      <Unknown index="1954" dependencies=""/>
+      <Unknown index="1955" dependencies=""/>
+      <Unknown index="1956" dependencies=""/>
+      <Unknown index="1957" dependencies=""/>
+      <Unknown index="1958" dependencies=""/>
+      <Unknown index="1959" dependencies=""/>
+      <Unknown index="1960" dependencies=""/>
+      <Unknown index="1961" dependencies=""/>
+      <Unknown index="1962" dependencies=""/>
+      <Unknown index="1963" dependencies=""/>
+      <Unknown index="1964" dependencies=""/>
+      <Unknown index="1965" dependencies=""/>
+      <Unknown index="1966" dependencies=""/>
+      <Unknown index="1967" dependencies=""/>
+      <Unknown index="1968" dependencies=""/>
+      <Unknown index="1969" dependencies=""/>
+      <Unknown index="1970" dependencies=""/>
+      <Unknown index="1971" dependencies=""/>
+      <Unknown index="1972" dependencies=""/>
+      <Unknown index="1973" dependencies=""/>
+      <Unknown index="1974" dependencies=""/>
+      <Unknown index="1975" dependencies=""/>
+      <Unknown index="1976" dependencies=""/>
+      <Unknown index="1977" dependencies=""/>
+      <Unknown index="1978" dependencies=""/>
+      <Unknown index="1979" dependencies=""/>
+      <Unknown index="1980" dependencies=""/>
+      <Unknown index="1981" dependencies=""/>
+      <Unknown index="1982" dependencies=""/>
+      <Unknown index="1983" dependencies=""/>
+      <Unknown index="1984" dependencies=""/>
+      <Unknown index="1985" dependencies=""/>
+      <Unknown index="1986" dependencies=""/>
+      <Unknown index="1987" dependencies=""/>
+      <Unknown index="1988" dependencies=""/>
+      <Unknown index="1989" dependencies=""/>
+      <Unknown index="1990" dependencies=""/>
+      <Unknown index="1991" dependencies=""/>
+      <Unknown index="1992" dependencies=""/>
+      <Unknown index="1993" dependencies=""/>
+      <Unknown index="1994" dependencies=""/>
+      <Unknown index="1995" dependencies=""/>
+      <Unknown index="1996" dependencies=""/>
+      <Unknown index="1997" dependencies=""/>
+      <Unknown index="1998" dependencies=""/>
+      <Unknown index="1999" dependencies=""/>
+      <Unknown index="2000" dependencies=""/>
+      <Unknown index="2001" dependencies=""/>
+      <Unknown index="2002" dependencies=""/>
+      <Unknown index="2003" dependencies=""/>
+      <Unknown index="2004" dependencies=""/>
+      <Unknown index="2005" dependencies=""/>
+      <Unknown index="2006" dependencies=""/>
+      <Unknown index="2007" dependencies=""/>
+      <Unknown index="2008" dependencies=""/>
+      <Unknown index="2009" dependencies=""/>
+      <Unknown index="2010" dependencies=""/>
+      <Unknown index="2011" dependencies=""/>
+      <Unknown index="2012" dependencies=""/>
+      <Unknown index="2013" dependencies=""/>
+      <Unknown index="2014" dependencies=""/>
+      <Unknown index="2015" dependencies=""/>
+      <Unknown index="2016" dependencies=""/>
+      <Unknown index="2017" dependencies=""/>
+      <Unknown index="2018" dependencies=""/>
+      <Unknown index="2019" dependencies=""/>
+      <Unknown index="2020" dependencies=""/>
+      <Unknown index="2021" dependencies=""/>
+      <Unknown index="2022" dependencies=""/>
+      <Unknown index="2023" dependencies=""/>
+      <Unknown index="2024" dependencies=""/>
+      <Unknown index="2025" dependencies=""/>
+      <Unknown index="2026" dependencies=""/>
+      <Unknown index="2027" dependencies=""/>
+      <Unknown index="2028" dependencies=""/>
+      <Unknown index="2029" dependencies=""/>
+      <Unknown index="2030" dependencies=""/>
+      <Unknown index="2031" dependencies=""/>
+      <Unknown index="2032" dependencies=""/>
+      <Unknown index="2033" dependencies=""/>
+      <Unknown index="2034" dependencies=""/>
+      <Unknown index="2035" dependencies=""/>
+      <Unknown index="2036" dependencies=""/>
+      <Unknown index="2037" dependencies=""/>
+      <Unknown index="2038" dependencies=""/>
+      <Unknown index="2039" dependencies=""/>
+      <Unknown index="2040" dependencies=""/>
+      <Unknown index="2041" dependencies=""/>
+      <Unknown index="2042" dependencies=""/>
+      <Unknown index="2043" dependencies=""/>
+      <Unknown index="2044" dependencies=""/>
+      <Unknown index="2045" dependencies=""/>
+      <Unknown index="2046" dependencies=""/>
+      <Unknown index="2047" dependencies=""/>
+      <Unknown index="2048" dependencies=""/>
+      <Unknown index="2049" dependencies=""/>
+      <Unknown index="2050" dependencies=""/>
+      <Unknown index="2051" dependencies=""/>
+      <Unknown index="2052" dependencies=""/>
+      <Unknown index="2053" dependencies=""/>
+      <Unknown index="2054" dependencies=""/>
+      <Unknown index="2055" dependencies=""/>
+      <Unknown index="2056" dependencies=""/>
+      <Unknown index="2057" dependencies=""/>
+      <Unknown index="2058" dependencies=""/>
+      <Unknown index="2059" dependencies=""/>
+      <Unknown index="2060" dependencies=""/>
+      <Unknown index="2061" dependencies=""/>
+      <Unknown index="2062" dependencies=""/>
+      <Unknown index="2063" dependencies=""/>
+      <Unknown index="2064" dependencies=""/>
+      <Unknown index="2065" dependencies=""/>
+      <Unknown index="2066" dependencies=""/>
+      <Unknown index="2067" dependencies=""/>
+      <Unknown index="2068" dependencies=""/>
+      <Unknown index="2069" dependencies=""/>
+      <Unknown index="2070" dependencies=""/>
+      <Unknown index="2071" dependencies=""/>
+      <Unknown index="2072" dependencies=""/>
+      <Unknown index="2073" dependencies=""/>
+      <Unknown index="2074" dependencies=""/>
+      <Unknown index="2075" dependencies=""/>
+      <Unknown index="2076" dependencies=""/>
+      <Unknown index="2077" dependencies=""/>
+      <Unknown index="2078" dependencies=""/>
+      <Unknown index="2079" dependencies=""/>
+      <Unknown index="2080" dependencies=""/>
+      <Unknown index="2081" dependencies=""/>
+      <Unknown index="2082" dependencies=""/>
+      <Unknown index="2083" dependencies=""/>
+      <Unknown index="2084" dependencies=""/>
+      <Unknown index="2085" dependencies=""/>
+      <Unknown index="2086" dependencies=""/>
+      <Unknown index="2087" dependencies=""/>
+      <Unknown index="2088" dependencies=""/>
+      <Unknown index="2089" dependencies=""/>
+      <Unknown index="2090" dependencies=""/>
+      <Unknown index="2091" dependencies=""/>
+      <Unknown index="2092" dependencies=""/>
+      <Unknown index="2093" dependencies=""/>
+      <Unknown index="2094" dependencies=""/>
+      <Unknown index="2095" dependencies=""/>
+      <Unknown index="2096" dependencies=""/>
+      <Unknown index="2097" dependencies=""/>
+      <Unknown index="2098" dependencies=""/>
+      <Unknown index="2099" dependencies=""/>
+      <Unknown index="2100" dependencies=""/>
+      <Unknown index="2101" dependencies=""/>
+      <Unknown index="2102" dependencies=""/>
+      <Unknown index="2103" dependencies=""/>
+      <Unknown index="2104" dependencies=""/>
+      <Unknown index="2105" dependencies=""/>
+      <Unknown index="2106" dependencies=""/>
+      <Unknown index="2107" dependencies=""/>
+      <Unknown index="2108" dependencies=""/>
+      <Unknown index="2109" dependencies=""/>
+      <Unknown index="2110" dependencies=""/>
+      <Unknown index="2111" dependencies=""/>
+      <Unknown index="2112" dependencies=""/>
+      <Unknown index="2113" dependencies=""/>
+      <Unknown index="2114" dependencies=""/>
+      <Unknown index="2115" dependencies=""/>
+      <Unknown index="2116" dependencies=""/>
+      <Unknown index="2117" dependencies=""/>
+      <Unknown index="2118" dependencies=""/>
+      <Unknown index="2119" dependencies=""/>
+      <Unknown index="2120" dependencies=""/>
+      <Unknown index="2121" dependencies=""/>
+      <Unknown index="2122" dependencies=""/>
+      <Unknown index="2123" dependencies=""/>
+      <Unknown index="2124" dependencies=""/>
+      <Unknown index="2125" dependencies=""/>
+      <Unknown index="2126" dependencies=""/>
+      <Unknown index="2127" dependencies=""/>
+      <Unknown index="2128" dependencies=""/>
+      <Unknown index="2129" dependencies=""/>
+      <Unknown index="2130" dependencies=""/>
+      <Unknown index="2131" dependencies=""/>
+      <Unknown index="2132" dependencies=""/>
+      <Unknown index="2133" dependencies=""/>
+      <Unknown index="2134" dependencies=""/>
+      <Unknown index="2135" dependencies=""/>
+      <Unknown index="2136" dependencies=""/>
+      <Unknown index="2137" dependencies=""/>
+      <Unknown index="2138" dependencies=""/>
+      <Unknown index="2139" dependencies=""/>
+      <Unknown index="2140" dependencies=""/>
+      <Unknown index="2141" dependencies=""/>
+      <Unknown index="2142" dependencies=""/>
+      <Unknown index="2143" dependencies=""/>
+      <Unknown index="2144" dependencies=""/>
+      <Unknown index="2145" dependencies=""/>
+      <Unknown index="2146" dependencies=""/>
+      <Unknown index="2147" dependencies="1"/>
+      <Unknown index="2148" dependencies=""/>
+      <Unknown index="2149" dependencies=""/>
+      <Unknown index="2150" dependencies=""/>
+      <Unknown index="2151" dependencies=""/>
+      <Unknown index="2152" dependencies=""/>
+      <Unknown index="2153" dependencies="1"/>
+      <Unknown index="2159" dependencies="2156"/>
+      <Unknown index="2160" dependencies="2156"/>
+      <Unknown index="2161" dependencies="2156"/>
+      <Unknown index="2162" dependencies="2156"/>
+      <Unknown index="2163" dependencies="2156"/>
+      <Unknown index="2164" dependencies="2156"/>
+      <Unknown index="2165" dependencies="2156"/>
+      <Unknown index="2166" dependencies="2156"/>
+      <Unknown index="2167" dependencies="2156"/>
+      <Unknown index="2168" dependencies="2156"/>
+      <Unknown index="2169" dependencies="2156"/>
+      <Unknown index="2170" dependencies="2156"/>
+      <Unknown index="2171" dependencies="2156"/>
+      <Unknown index="2172" dependencies="2156"/>
+      <Unknown index="2173" dependencies="2156"/>
+      <Unknown index="2174" dependencies="2156"/>
+      <Unknown index="2175" dependencies="2156"/>
+      <Unknown index="2176" dependencies="2156"/>
+      <Unknown index="2177" dependencies="2156"/>
+      <Unknown index="2178" dependencies="2156"/>
+      <Unknown index="2179" dependencies="2156"/>
+      <Unknown index="2180" dependencies="2156"/>
+      <Unknown index="2181" dependencies="2156"/>
+      <Unknown index="2182" dependencies="2156"/>
+      <Unknown index="2183" dependencies="2156"/>
+      <Unknown index="2184" dependencies="2156"/>
+      <Unknown index="2185" dependencies="2156"/>
+      <Unknown index="2186" dependencies="2156"/>
+      <Unknown index="2187" dependencies="2156"/>
+      <Unknown index="2188" dependencies="2156"/>
+      <Unknown index="2189" dependencies="2156"/>
+      <Unknown index="2190" dependencies="2156"/>
+      <Unknown index="2191" dependencies="2156"/>
+      <Unknown index="2192" dependencies="2156"/>
+      <Unknown index="2193" dependencies="2156"/>
+      <Unknown index="2194" dependencies="2156"/>
+      <Unknown index="2195" dependencies="2156"/>
+      <Unknown index="2196" dependencies="2156"/>
+      <Unknown index="2197" dependencies="2156"/>
+      <Unknown index="2198" dependencies="2156"/>
+      <Unknown index="2199" dependencies="2156"/>
+      <Unknown index="2200" dependencies="2156"/>
+      <Unknown index="2201" dependencies="2156"/>
+      <Unknown index="2202" dependencies="2156"/>
+      <Unknown index="2203" dependencies="2156"/>
+      <Unknown index="2204" dependencies="2156"/>
+      <Unknown index="2205" dependencies="2156"/>
+      <Unknown index="2206" dependencies="2156"/>
+      <Unknown index="2207" dependencies="2156"/>
+      <Unknown index="2208" dependencies="2156"/>
+      <Unknown index="2209" dependencies="2156"/>
+      <Unknown index="2210" dependencies="2156"/>
+      <Unknown index="2211" dependencies="2156"/>
+      <Unknown index="2212" dependencies="2156"/>
+      <Unknown index="2213" dependencies="2156"/>
+      <Unknown index="2214" dependencies="2156"/>
+      <Unknown index="2215" dependencies="2156"/>
+      <Unknown index="2216" dependencies="2156"/>
+      <Unknown index="2217" dependencies="2156"/>
+      <Unknown index="2218" dependencies="2156"/>
+      <Unknown index="2219" dependencies="2156"/>
+      <Unknown index="2220" dependencies="2156"/>
+      <Unknown index="2221" dependencies="2156"/>
+      <Unknown index="2222" dependencies="2156"/>
+      <Unknown index="2223" dependencies="2156"/>
+      <Unknown index="2224" dependencies="2156"/>
+      <Unknown index="2225" dependencies="2156"/>
+      <Unknown index="2226" dependencies="2156"/>
+      <Unknown index="2227" dependencies="2156"/>
+      <Unknown index="2228" dependencies="2156"/>
+      <Unknown index="2229" dependencies="2156"/>
+      <Unknown index="2230" dependencies="2156"/>
+      <Unknown index="2231" dependencies="2156"/>
+      <Unknown index="2232" dependencies="2156"/>
+      <Unknown index="2233" dependencies="2156"/>
+      <Unknown index="2234" dependencies="2156"/>
+      <Unknown index="2235" dependencies="2156"/>
+      <Unknown index="2236" dependencies="2156"/>
+      <Unknown index="2237" dependencies="2156"/>
+      <Unknown index="2238" dependencies="2156"/>
+      <Unknown index="2239" dependencies="2156"/>
+      <Unknown index="2240" dependencies="2156"/>
+      <Unknown index="2241" dependencies="2156"/>
+      <Unknown index="2242" dependencies="2156"/>
+      <Unknown index="2243" dependencies="2156"/>
+      <Unknown index="2244" dependencies="2156"/>
+      <Unknown index="2245" dependencies="2156"/>
+      <Unknown index="2246" dependencies="2156"/>
+      <Unknown index="2247" dependencies="2156"/>
+      <Unknown index="2248" dependencies="2156"/>
+      <Unknown index="2249" dependencies="2156"/>
+      <Unknown index="2250" dependencies="2156"/>
+      <Unknown index="2251" dependencies="2156"/>
+      <Unknown index="2252" dependencies="2156"/>
+      <Unknown index="2253" dependencies="2156"/>
+      <Unknown index="2254" dependencies="2156"/>
+      <Unknown index="2255" dependencies="2156"/>
+      <Unknown index="2256" dependencies="2156"/>
+      <Unknown index="2257" dependencies="2156"/>
+      <Unknown index="2258" dependencies="2156"/>
+      <Unknown index="2259" dependencies="2156"/>
+      <Unknown index="2260" dependencies="2156"/>
+      <Unknown index="2261" dependencies="2156"/>
+      <Unknown index="2262" dependencies="2156"/>
+      <Unknown index="2264" dependencies="2156"/>
+      <Unknown index="2265" dependencies="2156"/>
+      <Unknown index="2266" dependencies="2156"/>
+      <Unknown index="2267" dependencies="2156"/>
+      <Unknown index="2268" dependencies="2156"/>
+      <Unknown index="2269" dependencies="2156"/>
+      <Unknown index="2270" dependencies="2156"/>
+      <Unknown index="2271" dependencies="2156"/>
+      <Unknown index="2272" dependencies="2156"/>
+      <Unknown index="2273" dependencies="2156"/>
+      <Unknown index="2274" dependencies="2156"/>
+      <Unknown index="2275" dependencies="2156"/>
+      <Unknown index="2276" dependencies="2156"/>
+      <Unknown index="2277" dependencies="2156"/>
+      <Unknown index="2278" dependencies="2156"/>
+      <Unknown index="2279" dependencies="2156"/>
+      <Unknown index="2280" dependencies="2156"/>
+      <Unknown index="2281" dependencies="2156"/>
+      <Unknown index="2282" dependencies="2156"/>
+      <Unknown index="2283" dependencies="2156"/>
+      <Unknown index="2284" dependencies="2156"/>
+      <Unknown index="2285" dependencies="2156"/>
+      <Unknown index="2286" dependencies="2156"/>
+      <Unknown index="2287" dependencies="2156"/>
+      <Unknown index="2288" dependencies="2156"/>
+      <Unknown index="2289" dependencies="2156"/>
+      <Unknown index="2290" dependencies="2156"/>
+      <Unknown index="2291" dependencies="2156"/>
+      <Unknown index="2292" dependencies="2156"/>
+      <Unknown index="2293" dependencies="2156"/>
+      <Unknown index="2294" dependencies="2156"/>
+      <Unknown index="2295" dependencies="2156"/>
+      <Unknown index="2296" dependencies="2156"/>
+      <Unknown index="2297" dependencies="2156"/>
+      <Unknown index="2298" dependencies="2156"/>
+      <Unknown index="2299" dependencies="2156"/>
+      <Unknown index="2300" dependencies="2156"/>
+      <Unknown index="2301" dependencies="2156"/>
+      <Unknown index="2302" dependencies="2156"/>
+      <Unknown index="2303" dependencies="2156"/>
+      <Unknown index="2304" dependencies="2156"/>
+      <Unknown index="2305" dependencies="2156"/>
+      <Unknown index="2306" dependencies="2156"/>
+      <Unknown index="2307" dependencies="2156"/>
+      <Unknown index="2308" dependencies="2156"/>
+      <Unknown index="2309" dependencies="2156"/>
+      <Unknown index="2310" dependencies="2156"/>
+      <Unknown index="2311" dependencies="2156"/>
+      <Unknown index="2312" dependencies="2156"/>
+      <Unknown index="2313" dependencies="2156"/>
+      <Unknown index="2314" dependencies="2156"/>
+      <Unknown index="2315" dependencies="2156"/>
+      <Unknown index="2317" dependencies="2156"/>
+      <Unknown index="2318" dependencies="2156"/>
+      <Unknown index="2319" dependencies="2156"/>
+      <Unknown index="2320" dependencies="2156"/>
+      <Unknown index="2321" dependencies="2156"/>
+      <Unknown index="2322" dependencies="2156"/>
+      <Unknown index="2323" dependencies="2156"/>
+      <Unknown index="2324" dependencies="2156"/>
+      <Unknown index="2325" dependencies="2156"/>
+      <Unknown index="2326" dependencies="2156"/>
+      <Unknown index="2327" dependencies="2156"/>
+      <Unknown index="2328" dependencies="2156"/>
+      <Unknown index="2329" dependencies="2156"/>
+      <Unknown index="2330" dependencies="2156"/>
+      <Unknown index="2331" dependencies="2156"/>
+      <Unknown index="2332" dependencies="2156"/>
+      <Unknown index="2333" dependencies="2156"/>
+      <Unknown index="2334" dependencies="2156"/>
+      <Unknown index="2335" dependencies="2156"/>
+      <Unknown index="2336" dependencies="2156"/>
+      <Unknown index="2337" dependencies="2156"/>
+      <Unknown index="2338" dependencies="2156"/>
+      <Unknown index="2339" dependencies="2156"/>
+      <Unknown index="2340" dependencies="2156"/>
+      <Unknown index="2341" dependencies="2156"/>
+      <Unknown index="2342" dependencies="2156"/>
+      <Unknown index="2343" dependencies="2156"/>
+      <Unknown index="2344" dependencies="2156"/>
+      <Unknown index="2345" dependencies="2156"/>
+      <Unknown index="2346" dependencies="2156"/>
+      <Unknown index="2347" dependencies="2156"/>
+      <Unknown index="2348" dependencies="2156"/>
+      <Unknown index="2349" dependencies="2156"/>
+      <Unknown index="2350" dependencies="2156"/>
+      <Unknown index="2351" dependencies="2156"/>
+      <Unknown index="2352" dependencies="2156"/>
+      <Unknown index="2353" dependencies="2156"/>
+      <Unknown index="2354" dependencies="2156"/>
+      <Unknown index="2355" dependencies="2156"/>
+      <Unknown index="2356" dependencies="2156"/>
+      <Unknown index="2357" dependencies="2156"/>
+      <Unknown index="2358" dependencies="2156"/>
+      <Unknown index="2359" dependencies="2156"/>
+      <Unknown index="2360" dependencies="2156"/>
+      <Unknown index="2361" dependencies="2156"/>
+      <Unknown index="2362" dependencies="2156"/>
+      <Unknown index="2363" dependencies="2156"/>
+      <Unknown index="2364" dependencies="2156"/>
+      <Unknown index="2365" dependencies="2156"/>
+      <Unknown index="2366" dependencies="2156"/>
+      <Unknown index="2367" dependencies="2156"/>
+      <Unknown index="2368" dependencies="2156"/>
+      <Unknown index="2370" dependencies="2156"/>
+      <Unknown index="2371" dependencies="2156"/>
+      <Unknown index="2372" dependencies="2156"/>
+      <Unknown index="2373" dependencies="2156"/>
+      <Unknown index="2374" dependencies="2156"/>
+      <Unknown index="2375" dependencies="2156"/>
+      <Unknown index="2376" dependencies="2156"/>
+      <Unknown index="2377" dependencies="2156"/>
+      <Unknown index="2378" dependencies="2156"/>
+      <Unknown index="2379" dependencies="2156"/>
+      <Unknown index="2380" dependencies="2156"/>
+      <Unknown index="2381" dependencies="2156"/>
+      <Unknown index="2382" dependencies="2156"/>
+      <Unknown index="2383" dependencies="2156"/>
+      <Unknown index="2384" dependencies="2156"/>
+      <Unknown index="2385" dependencies="2156"/>
+      <Unknown index="2386" dependencies="2156"/>
+      <Unknown index="2387" dependencies="2156"/>
+      <Unknown index="2388" dependencies="2156"/>
+      <Unknown index="2389" dependencies="2156"/>
+      <Unknown index="2390" dependencies="2156"/>
+      <Unknown index="2391" dependencies="2156"/>
+      <Unknown index="2392" dependencies="2156"/>
+      <Unknown index="2393" dependencies="2156"/>
+      <Unknown index="2394" dependencies="2156"/>
+      <Unknown index="2395" dependencies="2156"/>
+      <Unknown index="2396" dependencies="2156"/>
+      <Unknown index="2397" dependencies="2156"/>
+      <Unknown index="2398" dependencies="2156"/>
+      <Unknown index="2399" dependencies="2156"/>
+      <Unknown index="2400" dependencies="2156"/>
+      <Unknown index="2401" dependencies="2156"/>
+      <Unknown index="2402" dependencies="2156"/>
+      <Unknown index="2403" dependencies="2156"/>
+      <Unknown index="2404" dependencies="2156"/>
+      <Unknown index="2405" dependencies="2156"/>
+      <Unknown index="2406" dependencies="2156"/>
+      <Unknown index="2407" dependencies="2156"/>
+      <Unknown index="2408" dependencies="2156"/>
+      <Unknown index="2409" dependencies="2156"/>
+      <Unknown index="2410" dependencies="2156"/>
+      <Unknown index="2411" dependencies="2156"/>
+      <Unknown index="2412" dependencies="2156"/>
+      <Unknown index="2413" dependencies="2156"/>
+      <Unknown index="2414" dependencies="2156"/>
+      <Unknown index="2415" dependencies="2156"/>
+      <Unknown index="2416" dependencies="2156"/>
+      <Unknown index="2417" dependencies="2156"/>
+      <Unknown index="2418" dependencies="2156"/>
+      <Unknown index="2419" dependencies="2156"/>
+      <Unknown index="2420" dependencies="2156"/>
+      <Unknown index="2421" dependencies="2156"/>
+      <Unknown index="2422" dependencies="2156"/>
+      <Unknown index="2423" dependencies="2156"/>
+      <Unknown index="2424" dependencies="2156"/>
+      <Unknown index="2425" dependencies="2156"/>
+      <Unknown index="2426" dependencies="2156"/>
+      <Unknown index="2427" dependencies="2156"/>
+      <Unknown index="2428" dependencies="2156"/>
+      <Unknown index="2429" dependencies="2156"/>
+      <Unknown index="2430" dependencies="2156"/>
+      <Unknown index="2431" dependencies="2156"/>
+      <Unknown index="2432" dependencies="2156"/>
+      <Unknown index="2433" dependencies="2156"/>
+      <Unknown index="2434" dependencies="2156"/>
+      <Unknown index="2435" dependencies="2156"/>
+      <Unknown index="2436" dependencies="2156"/>
+      <Unknown index="2437" dependencies="2156"/>
+      <Unknown index="2438" dependencies="2156"/>
+      <Unknown index="2439" dependencies="2156"/>
+      <Unknown index="2440" dependencies="2156"/>
+      <Unknown index="2441" dependencies="2156"/>
+      <Unknown index="2442" dependencies="2156"/>
+      <Unknown index="2443" dependencies="2156"/>
+      <Unknown index="2444" dependencies="2156"/>
+      <Unknown index="2445" dependencies="2156"/>
+      <Unknown index="2446" dependencies="2156"/>
+      <Unknown index="2447" dependencies="2156"/>
+      <Unknown index="2448" dependencies="2156"/>
+      <Unknown index="2449" dependencies="2156"/>
+      <Unknown index="2450" dependencies="2156"/>
+      <Unknown index="2451" dependencies="2156"/>
+      <Unknown index="2452" dependencies="2156"/>
+      <Unknown index="2453" dependencies="2156"/>
+      <Unknown index="2454" dependencies="2156"/>
+      <Unknown index="2455" dependencies="2156"/>
+      <Unknown index="2456" dependencies=""/>
+      <Unknown index="2457" dependencies=""/>
+      <Unknown index="2458" dependencies=""/>
+      <Unknown index="2459" dependencies=""/>
+      <Unknown index="2460" dependencies=""/>
+      <Unknown index="2461" dependencies=""/>
+      <Unknown index="2475" dependencies="2463"/>
+      <Unknown index="2476" dependencies="2463"/>
+      <Unknown index="2477" dependencies=""/>
+      <Unknown index="2478" dependencies=""/>
+      <Unknown index="2479" dependencies="2463"/>
+      <Unknown index="2480" dependencies="2463"/>
+      <Unknown index="2481" dependencies=""/>
+      <Unknown index="2482" dependencies=""/>
+      <Unknown index="2483" dependencies="2463"/>
+      <Unknown index="2484" dependencies="2463"/>
+      <Unknown index="2485" dependencies=""/>
+      <Unknown index="2486" dependencies=""/>
+      <Unknown index="2487" dependencies="2463"/>
+      <Unknown index="2488" dependencies="2463"/>
+      <Unknown index="2489" dependencies=""/>
+      <Unknown index="2490" dependencies=""/>
+      <Unknown index="2491" dependencies="2463"/>
+      <Unknown index="2492" dependencies="2463"/>
+      <Unknown index="2493" dependencies=""/>
+      <Unknown index="2494" dependencies=""/>
+      <Unknown index="2495" dependencies="2463"/>
+      <Unknown index="2496" dependencies="2463"/>
+      <Unknown index="2497" dependencies=""/>
+      <Unknown index="2498" dependencies=""/>
+      <Unknown index="2499" dependencies="2463"/>
+      <Unknown index="2500" dependencies="2463"/>
+      <Unknown index="2501" dependencies=""/>
+      <Unknown index="2502" dependencies=""/>
+      <Unknown index="2503" dependencies="2463"/>
+      <Unknown index="2504" dependencies="2463"/>
+      <Unknown index="2505" dependencies=""/>
+      <Unknown index="2506" dependencies=""/>
+      <Unknown index="2507" dependencies="2463"/>
+      <Unknown index="2508" dependencies="2463"/>
+      <Unknown index="2509" dependencies=""/>
+      <Unknown index="2510" dependencies=""/>
+      <Unknown index="2511" dependencies="2463"/>
+      <Unknown index="2512" dependencies="2463"/>
+      <Unknown index="2513" dependencies=""/>
+      <Unknown index="2514" dependencies=""/>
+      <Unknown index="2515" dependencies="2463"/>
+      <Unknown index="2516" dependencies="2463"/>
+      <Unknown index="2517" dependencies=""/>
+      <Unknown index="2518" dependencies=""/>
+      <Unknown index="2519" dependencies="2463"/>
+      <Unknown index="2520" dependencies="2463"/>
+      <Unknown index="2521" dependencies=""/>
+      <Unknown index="2522" dependencies=""/>
+      <Unknown index="2523" dependencies="2463"/>
+      <Unknown index="2524" dependencies="2463"/>
+      <Unknown index="2525" dependencies=""/>
+      <Unknown index="2526" dependencies=""/>
+      <Unknown index="2527" dependencies="2463"/>
+      <Unknown index="2528" dependencies="2463"/>
+      <Unknown index="2529" dependencies=""/>
+      <Unknown index="2530" dependencies=""/>
+      <Unknown index="2531" dependencies="2463"/>
+      <Unknown index="2532" dependencies="2463"/>
+      <Unknown index="2533" dependencies=""/>
+      <Unknown index="2534" dependencies=""/>
+      <Unknown index="2535" dependencies="2463"/>
+      <Unknown index="2536" dependencies="2463"/>
+      <Unknown index="2537" dependencies=""/>
+      <Unknown index="2538" dependencies=""/>
+      <Unknown index="2539" dependencies="2463"/>
+      <Unknown index="2540" dependencies="2463"/>
+      <Unknown index="2541" dependencies=""/>
+      <Unknown index="2542" dependencies=""/>
+      <Unknown index="2543" dependencies="2463"/>
+      <Unknown index="2544" dependencies="2463"/>
+      <Unknown index="2545" dependencies=""/>
+      <Unknown index="2546" dependencies=""/>
+      <Unknown index="2547" dependencies="2463"/>
+      <Unknown index="2548" dependencies="2463"/>
+      <Unknown index="2549" dependencies=""/>
+      <Unknown index="2550" dependencies=""/>
+      <Unknown index="2551" dependencies="2463"/>
+      <Unknown index="2552" dependencies="2463"/>
+      <Unknown index="2553" dependencies=""/>
+      <Unknown index="2554" dependencies=""/>
+      <Unknown index="2555" dependencies="2463"/>
+      <Unknown index="2556" dependencies="2463"/>
+      <Unknown index="2557" dependencies=""/>
+      <Unknown index="2558" dependencies=""/>
+      <Unknown index="2559" dependencies="2463"/>
+      <Unknown index="2560" dependencies="2463"/>
+      <Unknown index="2561" dependencies=""/>
+      <Unknown index="2562" dependencies=""/>
+      <Unknown index="2563" dependencies="2463"/>
+      <Unknown index="2564" dependencies="2463"/>
+      <Unknown index="2565" dependencies=""/>
+      <Unknown index="2566" dependencies=""/>
+      <Unknown index="2567" dependencies="2463"/>
+      <Unknown index="2568" dependencies="2463"/>
+      <Unknown index="2569" dependencies=""/>
+      <Unknown index="2570" dependencies=""/>
+      <Unknown index="2571" dependencies="2463"/>
+      <Unknown index="2572" dependencies="2463"/>
+      <Unknown index="2573" dependencies=""/>
+      <Unknown index="2574" dependencies=""/>
+      <Unknown index="2575" dependencies="2463"/>
+      <Unknown index="2576" dependencies="2463"/>
+      <Unknown index="2577" dependencies=""/>
+      <Unknown index="2578" dependencies=""/>
+      <Unknown index="2579" dependencies="2463"/>
+      <Unknown index="2580" dependencies="2463"/>
+      <Unknown index="2581" dependencies=""/>
+      <Unknown index="2582" dependencies=""/>
+      <Unknown index="2583" dependencies="2463"/>
+      <Unknown index="2584" dependencies="2463"/>
+      <Unknown index="2585" dependencies=""/>
+      <Unknown index="2586" dependencies=""/>
+      <Unknown index="2587" dependencies="2463"/>
+      <Unknown index="2588" dependencies="2463"/>
+      <Unknown index="2589" dependencies=""/>
+      <Unknown index="2590" dependencies=""/>
+      <Unknown index="2591" dependencies="2463"/>
+      <Unknown index="2592" dependencies="2463"/>
+      <Unknown index="2593" dependencies=""/>
+      <Unknown index="2594" dependencies=""/>
+      <Unknown index="2595" dependencies="2463"/>
+      <Unknown index="2596" dependencies="2463"/>
+      <Unknown index="2597" dependencies=""/>
+      <Unknown index="2598" dependencies=""/>
+      <Unknown index="2599" dependencies="2463"/>
+      <Unknown index="2600" dependencies="2463"/>
+      <Unknown index="2601" dependencies=""/>
+      <Unknown index="2602" dependencies=""/>
+      <Unknown index="2603" dependencies="2463"/>
+      <Unknown index="2604" dependencies="2463"/>
+      <Unknown index="2605" dependencies=""/>
+      <Unknown index="2606" dependencies=""/>
+      <Unknown index="2607" dependencies="2463"/>
+      <Unknown index="2608" dependencies="2463"/>
+      <Unknown index="2609" dependencies=""/>
+      <Unknown index="2610" dependencies=""/>
+      <Unknown index="2611" dependencies="2463"/>
+      <Unknown index="2612" dependencies="2463"/>
+      <Unknown index="2613" dependencies=""/>
+      <Unknown index="2614" dependencies=""/>
+      <Unknown index="2615" dependencies="2463"/>
+      <Unknown index="2616" dependencies="2463"/>
+      <Unknown index="2617" dependencies=""/>
+      <Unknown index="2618" dependencies=""/>
+      <Unknown index="2619" dependencies="2463"/>
+      <Unknown index="2620" dependencies="2463"/>
+      <Unknown index="2621" dependencies=""/>
+      <Unknown index="2622" dependencies=""/>
+      <Unknown index="2623" dependencies="2463"/>
+      <Unknown index="2624" dependencies="2463"/>
+      <Unknown index="2625" dependencies=""/>
+      <Unknown index="2626" dependencies=""/>
+      <Unknown index="2627" dependencies="2463"/>
+      <Unknown index="2628" dependencies="2463"/>
+      <Unknown index="2629" dependencies=""/>
+      <Unknown index="2630" dependencies=""/>
+      <Unknown index="2631" dependencies="2463"/>
+      <Unknown index="2632" dependencies="2463"/>
+      <Unknown index="2633" dependencies=""/>
+      <Unknown index="2634" dependencies=""/>
+      <Unknown index="2635" dependencies="2463"/>
+      <Unknown index="2636" dependencies="2463"/>
+      <Unknown index="2637" dependencies=""/>
+      <Unknown index="2638" dependencies=""/>
+      <Unknown index="2639" dependencies="2463"/>
+      <Unknown index="2640" dependencies="2463"/>
+      <Unknown index="2641" dependencies=""/>
+      <Unknown index="2642" dependencies=""/>
+      <Unknown index="2643" dependencies="2463"/>
+      <Unknown index="2644" dependencies="2463"/>
+      <Unknown index="2645" dependencies=""/>
+      <Unknown index="2646" dependencies=""/>
+      <Unknown index="2647" dependencies="2463"/>
+      <Unknown index="2648" dependencies="2463"/>
+      <Unknown index="2649" dependencies=""/>
+      <Unknown index="2650" dependencies=""/>
+      <Unknown index="2651" dependencies="2463"/>
+      <Unknown index="2652" dependencies="2463"/>
+      <Unknown index="2653" dependencies=""/>
+      <Unknown index="2654" dependencies=""/>
+      <Unknown index="2655" dependencies="2463"/>
+      <Unknown index="2656" dependencies="2463"/>
+      <Unknown index="2657" dependencies=""/>
+      <Unknown index="2658" dependencies=""/>
+      <Unknown index="2659" dependencies="2463"/>
+      <Unknown index="2660" dependencies="2463"/>
+      <Unknown index="2661" dependencies=""/>
+      <Unknown index="2662" dependencies=""/>
+      <Unknown index="2663" dependencies="2463"/>
+      <Unknown index="2664" dependencies="2463"/>
+      <Unknown index="2665" dependencies=""/>
+      <Unknown index="2666" dependencies=""/>
+      <Unknown index="2667" dependencies="2463"/>
+      <Unknown index="2668" dependencies="2463"/>
+      <Unknown index="2669" dependencies=""/>
+      <Unknown index="2670" dependencies=""/>
+      <Unknown index="2671" dependencies="2463"/>
+      <Unknown index="2672" dependencies="2463"/>
+      <Unknown index="2673" dependencies=""/>
+      <Unknown index="2674" dependencies=""/>
+      <Unknown index="2675" dependencies="2463"/>
+      <Unknown index="2676" dependencies="2463"/>
+      <Unknown index="2677" dependencies=""/>
+      <Unknown index="2678" dependencies=""/>
+      <Unknown index="2679" dependencies="2463"/>
+      <Unknown index="2680" dependencies="2463"/>
+      <Unknown index="2681" dependencies=""/>
+      <Unknown index="2682" dependencies=""/>
+      <Unknown index="2683" dependencies="2463"/>
+      <Unknown index="2684" dependencies="2463"/>
+      <Unknown index="2685" dependencies=""/>
+      <Unknown index="2686" dependencies=""/>
+      <Unknown index="2687" dependencies="2463"/>
+      <Unknown index="2688" dependencies="2463"/>
+      <Unknown index="2689" dependencies=""/>
+      <Unknown index="2690" dependencies=""/>
+      <Unknown index="2691" dependencies="2463"/>
+      <Unknown index="2692" dependencies="2463"/>
+      <Unknown index="2693" dependencies=""/>
+      <Unknown index="2694" dependencies=""/>
+      <Unknown index="2695" dependencies="2463"/>
+      <Unknown index="2696" dependencies="2463"/>
+      <Unknown index="2697" dependencies=""/>
+      <Unknown index="2698" dependencies=""/>
+      <Unknown index="2699" dependencies="2463"/>
+      <Unknown index="2700" dependencies="2463"/>
+      <Unknown index="2701" dependencies=""/>
+      <Unknown index="2702" dependencies=""/>
+      <Unknown index="2703" dependencies="2463"/>
+      <Unknown index="2704" dependencies="2463"/>
+      <Unknown index="2705" dependencies=""/>
+      <Unknown index="2706" dependencies=""/>
+      <Unknown index="2707" dependencies="2463"/>
+      <Unknown index="2708" dependencies="2463"/>
+      <Unknown index="2709" dependencies=""/>
+      <Unknown index="2710" dependencies=""/>
+      <Unknown index="2711" dependencies="2463"/>
+      <Unknown index="2712" dependencies="2463"/>
+      <Unknown index="2713" dependencies=""/>
+      <Unknown index="2714" dependencies=""/>
+      <Unknown index="2715" dependencies="2463"/>
+      <Unknown index="2716" dependencies="2463"/>
+      <Unknown index="2717" dependencies=""/>
+      <Unknown index="2718" dependencies=""/>
+      <Unknown index="2719" dependencies="2463"/>
+      <Unknown index="2720" dependencies="2463"/>
+      <Unknown index="2721" dependencies=""/>
+      <Unknown index="2722" dependencies=""/>
+      <Unknown index="2723" dependencies="2463"/>
+      <Unknown index="2724" dependencies="2463"/>
+      <Unknown index="2725" dependencies=""/>
+      <Unknown index="2726" dependencies=""/>
+      <Unknown index="2727" dependencies="2463"/>
+      <Unknown index="2728" dependencies="2463"/>
+      <Unknown index="2729" dependencies=""/>
+      <Unknown index="2730" dependencies=""/>
+      <Unknown index="2731" dependencies="2463"/>
+      <Unknown index="2732" dependencies="2463"/>
+      <Unknown index="2733" dependencies=""/>
+      <Unknown index="2734" dependencies=""/>
+      <Unknown index="2735" dependencies="2463"/>
+      <Unknown index="2736" dependencies="2463"/>
+      <Unknown index="2737" dependencies=""/>
+      <Unknown index="2738" dependencies=""/>
+      <Unknown index="2739" dependencies="2463"/>
+      <Unknown index="2740" dependencies="2463"/>
+      <Unknown index="2741" dependencies=""/>
+      <Unknown index="2742" dependencies=""/>
+      <Unknown index="2743" dependencies="2463"/>
+      <Unknown index="2744" dependencies="2463"/>
+      <Unknown index="2745" dependencies=""/>
+      <Unknown index="2746" dependencies=""/>
+      <Unknown index="2747" dependencies="2463"/>
+      <Unknown index="2748" dependencies="2463"/>
+      <Unknown index="2749" dependencies=""/>
+      <Unknown index="2750" dependencies=""/>
+      <Unknown index="2751" dependencies="2463"/>
+      <Unknown index="2752" dependencies="2463"/>
+      <Unknown index="2753" dependencies=""/>
+      <Unknown index="2754" dependencies=""/>
+      <Unknown index="2755" dependencies="2463"/>
+      <Unknown index="2756" dependencies="2463"/>
+      <Unknown index="2757" dependencies=""/>
+      <Unknown index="2758" dependencies=""/>
+      <Unknown index="2759" dependencies="2463"/>
+      <Unknown index="2760" dependencies="2463"/>
+      <Unknown index="2761" dependencies=""/>
+      <Unknown index="2762" dependencies=""/>
+      <Unknown index="2763" dependencies="2463"/>
+      <Unknown index="2764" dependencies="2463"/>
+      <Unknown index="2765" dependencies=""/>
+      <Unknown index="2766" dependencies=""/>
+      <Unknown index="2767" dependencies="2463"/>
+      <Unknown index="2768" dependencies="2463"/>
+      <Unknown index="2769" dependencies=""/>
+      <Unknown index="2770" dependencies=""/>
+      <Unknown index="2771" dependencies="2463"/>
+      <Unknown index="2772" dependencies="2463"/>
+      <Unknown index="2773" dependencies=""/>
+      <Unknown index="2774" dependencies=""/>
+      <Unknown index="2775" dependencies="2463"/>
+      <Unknown index="2776" dependencies="2463"/>
+      <Unknown index="2777" dependencies=""/>
+      <Unknown index="2778" dependencies=""/>
+      <Unknown index="2779" dependencies="2463"/>
+      <Unknown index="2780" dependencies="2463"/>
+      <Unknown index="2781" dependencies=""/>
+      <Unknown index="2782" dependencies=""/>
+      <Unknown index="2783" dependencies="2463"/>
+      <Unknown index="2784" dependencies="2463"/>
+      <Unknown index="2785" dependencies=""/>
+      <Unknown index="2786" dependencies=""/>
+      <Unknown index="2787" dependencies="2463"/>
+      <Unknown index="2788" dependencies="2463"/>
+      <Unknown index="2789" dependencies=""/>
+      <Unknown index="2790" dependencies=""/>
+      <Unknown index="2791" dependencies="2463"/>
+      <Unknown index="2792" dependencies="2463"/>
+      <Unknown index="2793" dependencies=""/>
+      <Unknown index="2794" dependencies=""/>
+      <Unknown index="2795" dependencies="2463"/>
+      <Unknown index="2796" dependencies="2463"/>
+      <Unknown index="2797" dependencies=""/>
+      <Unknown index="2798" dependencies=""/>
+      <Unknown index="2799" dependencies="2463"/>
+      <Unknown index="2800" dependencies="2463"/>
+      <Unknown index="2801" dependencies=""/>
+      <Unknown index="2802" dependencies=""/>
+      <Unknown index="2803" dependencies="2463"/>
+      <Unknown index="2804" dependencies="2463"/>
+      <Unknown index="2805" dependencies=""/>
+      <Unknown index="2806" dependencies=""/>
+      <Unknown index="2807" dependencies="2463"/>
+      <Unknown index="2808" dependencies="2463"/>
+      <Unknown index="2809" dependencies=""/>
+      <Unknown index="2810" dependencies=""/>
+      <Unknown index="2811" dependencies="2463"/>
+      <Unknown index="2812" dependencies="2463"/>
+      <Unknown index="2813" dependencies=""/>
+      <Unknown index="2814" dependencies=""/>
+      <Unknown index="2815" dependencies="2463"/>
+      <Unknown index="2816" dependencies="2463"/>
+      <Unknown index="2817" dependencies=""/>
+      <Unknown index="2818" dependencies=""/>
+      <Unknown index="2819" dependencies="2463"/>
+      <Unknown index="2820" dependencies="2463"/>
+      <Unknown index="2821" dependencies=""/>
+      <Unknown index="2822" dependencies=""/>
+      <Unknown index="2823" dependencies="2463"/>
+      <Unknown index="2824" dependencies="2463"/>
+      <Unknown index="2825" dependencies=""/>
+      <Unknown index="2826" dependencies=""/>
+      <Unknown index="2827" dependencies="2463"/>
+      <Unknown index="2828" dependencies="2463"/>
+      <Unknown index="2829" dependencies=""/>
+      <Unknown index="2830" dependencies=""/>
+      <Unknown index="2831" dependencies="2463"/>
+      <Unknown index="2832" dependencies="2463"/>
+      <Unknown index="2833" dependencies=""/>
+      <Unknown index="2834" dependencies=""/>
+      <Unknown index="2835" dependencies="2463"/>
+      <Unknown index="2836" dependencies="2463"/>
+      <Unknown index="2837" dependencies=""/>
+      <Unknown index="2838" dependencies=""/>
+      <Unknown index="2839" dependencies="2463"/>
+      <Unknown index="2840" dependencies="2463"/>
+      <Unknown index="2841" dependencies=""/>
+      <Unknown index="2842" dependencies=""/>
+      <Unknown index="2843" dependencies="2463"/>
+      <Unknown index="2844" dependencies="2463"/>
+      <Unknown index="2845" dependencies=""/>
+      <Unknown index="2846" dependencies=""/>
+      <Unknown index="2847" dependencies="2463"/>
+      <Unknown index="2848" dependencies="2463"/>
+      <Unknown index="2849" dependencies=""/>
+      <Unknown index="2850" dependencies=""/>
+      <Unknown index="2851" dependencies="2463"/>
+      <Unknown index="2852" dependencies="2463"/>
+      <Unknown index="2853" dependencies=""/>
+      <Unknown index="2854" dependencies=""/>
+      <Unknown index="2855" dependencies="2463"/>
+      <Unknown index="2856" dependencies="2463"/>
+      <Unknown index="2857" dependencies=""/>
+      <Unknown index="2858" dependencies=""/>
+      <Unknown index="2859" dependencies="2463"/>
+      <Unknown index="2860" dependencies="2463"/>
+      <Unknown index="2861" dependencies=""/>
+      <Unknown index="2862" dependencies=""/>
+      <Unknown index="2863" dependencies="2463"/>
+      <Unknown index="2864" dependencies="2463"/>
+      <Unknown index="2865" dependencies=""/>
+      <Unknown index="2866" dependencies=""/>
+      <Unknown index="2867" dependencies="2463"/>
+      <Unknown index="2868" dependencies="2463"/>
+      <Unknown index="2869" dependencies=""/>
+      <Unknown index="2870" dependencies=""/>
+      <Unknown index="2871" dependencies="2463"/>
+      <Unknown index="2872" dependencies="2463"/>
+      <Unknown index="2873" dependencies=""/>
+      <Unknown index="2874" dependencies=""/>
+      <Unknown index="2875" dependencies="2463"/>
+      <Unknown index="2876" dependencies="2463"/>
+      <Unknown index="2877" dependencies=""/>
+      <Unknown index="2878" dependencies=""/>
+      <Unknown index="2879" dependencies="2463"/>
+      <Unknown index="2880" dependencies="2463"/>
+      <Unknown index="2881" dependencies=""/>
+      <Unknown index="2882" dependencies=""/>
+      <Unknown index="2883" dependencies="2463"/>
+      <Unknown index="2884" dependencies="2463"/>
+      <Unknown index="2885" dependencies=""/>
+      <Unknown index="2886" dependencies=""/>
+      <Unknown index="2887" dependencies="2463"/>
+      <Unknown index="2888" dependencies="2463"/>
+      <Unknown index="2889" dependencies=""/>
+      <Unknown index="2890" dependencies=""/>
+      <Unknown index="2891" dependencies="2463"/>
+      <Unknown index="2892" dependencies="2463"/>
+      <Unknown index="2893" dependencies=""/>
+      <Unknown index="2894" dependencies=""/>
+      <Unknown index="2895" dependencies="2463"/>
+      <Unknown index="2896" dependencies="2463"/>
+      <Unknown index="2897" dependencies=""/>
+      <Unknown index="2898" dependencies=""/>
+      <Unknown index="2899" dependencies="2463"/>
+      <Unknown index="2900" dependencies="2463"/>
+      <Unknown index="2901" dependencies=""/>
+      <Unknown index="2902" dependencies=""/>
+      <Unknown index="2903" dependencies="2463"/>
+      <Unknown index="2904" dependencies="2463"/>
+      <Unknown index="2905" dependencies=""/>
+      <Unknown index="2906" dependencies=""/>
+      <Unknown index="2907" dependencies="2463"/>
+      <Unknown index="2908" dependencies="2463"/>
+      <Unknown index="2909" dependencies=""/>
+      <Unknown index="2910" dependencies=""/>
+      <Unknown index="2911" dependencies="2463"/>
+      <Unknown index="2912" dependencies="2463"/>
+      <Unknown index="2913" dependencies=""/>
+      <Unknown index="2914" dependencies=""/>
+      <Unknown index="2915" dependencies="2463"/>
+      <Unknown index="2916" dependencies="2463"/>
+      <Unknown index="2917" dependencies=""/>
+      <Unknown index="2918" dependencies=""/>
+      <Unknown index="2919" dependencies="2463"/>
+      <Unknown index="2920" dependencies="2463"/>
+      <Unknown index="2921" dependencies=""/>
+      <Unknown index="2922" dependencies=""/>
+      <Unknown index="2923" dependencies="2463"/>
+      <Unknown index="2924" dependencies="2463"/>
+      <Unknown index="2925" dependencies=""/>
+      <Unknown index="2926" dependencies=""/>
+      <Unknown index="2927" dependencies="2463"/>
+      <Unknown index="2928" dependencies="2463"/>
+      <Unknown index="2929" dependencies=""/>
+      <Unknown index="2930" dependencies=""/>
+      <Unknown index="2931" dependencies="2463"/>
+      <Unknown index="2932" dependencies="2463"/>
+      <Unknown index="2933" dependencies=""/>
+      <Unknown index="2934" dependencies=""/>
+      <Unknown index="2935" dependencies="2463"/>
+      <Unknown index="2936" dependencies="2463"/>
+      <Unknown index="2937" dependencies=""/>
+      <Unknown index="2938" dependencies=""/>
+      <Unknown index="2939" dependencies="2463"/>
+      <Unknown index="2940" dependencies="2463"/>
+      <Unknown index="2941" dependencies=""/>
+      <Unknown index="2942" dependencies=""/>
+      <Unknown index="2943" dependencies="2463"/>
+      <Unknown index="2944" dependencies="2463"/>
+      <Unknown index="2945" dependencies=""/>
+      <Unknown index="2946" dependencies=""/>
+      <Unknown index="2947" dependencies="2463"/>
+      <Unknown index="2948" dependencies="2463"/>
+      <Unknown index="2949" dependencies=""/>
+      <Unknown index="2950" dependencies=""/>
+      <Unknown index="2951" dependencies="2463"/>
+      <Unknown index="2952" dependencies="2463"/>
+      <Unknown index="2953" dependencies=""/>
+      <Unknown index="2954" dependencies=""/>
+      <Unknown index="2955" dependencies="2463"/>
+      <Unknown index="2956" dependencies="2463"/>
+      <Unknown index="2957" dependencies=""/>
+      <Unknown index="2958" dependencies=""/>
+      <Unknown index="2959" dependencies="2463"/>
+      <Unknown index="2960" dependencies="2463"/>
+      <Unknown index="2961" dependencies=""/>
+      <Unknown index="2962" dependencies=""/>
+      <Unknown index="2963" dependencies="2463"/>
+      <Unknown index="2964" dependencies="2463"/>
+      <Unknown index="2965" dependencies=""/>
+      <Unknown index="2966" dependencies=""/>
+      <Unknown index="2967" dependencies="2463"/>
+      <Unknown index="2968" dependencies="2463"/>
+      <Unknown index="2969" dependencies=""/>
+      <Unknown index="2970" dependencies=""/>
+      <Unknown index="2971" dependencies="2463"/>
+      <Unknown index="2972" dependencies="2463"/>
+      <Unknown index="2973" dependencies=""/>
+      <Unknown index="2974" dependencies=""/>
+      <Unknown index="2975" dependencies="2463"/>
+      <Unknown index="2976" dependencies="2463"/>
+      <Unknown index="2977" dependencies=""/>
+      <Unknown index="2978" dependencies=""/>
+      <Unknown index="2979" dependencies="2463"/>
+      <Unknown index="2980" dependencies="2463"/>
+      <Unknown index="2981" dependencies=""/>
+      <Unknown index="2982" dependencies=""/>
+      <Unknown index="2983" dependencies="2463"/>
+      <Unknown index="2984" dependencies="2463"/>
+      <Unknown index="2985" dependencies=""/>
+      <Unknown index="2986" dependencies=""/>
+      <Unknown index="2987" dependencies="2463"/>
+      <Unknown index="2988" dependencies="2463"/>
+      <Unknown index="2989" dependencies=""/>
+      <Unknown index="2990" dependencies=""/>
+      <Unknown index="2991" dependencies="2463"/>
+      <Unknown index="2992" dependencies="2463"/>
+      <Unknown index="2993" dependencies=""/>
+      <Unknown index="2994" dependencies=""/>
+      <Unknown index="2995" dependencies="2463"/>
+      <Unknown index="2996" dependencies="2463"/>
+      <Unknown index="2997" dependencies=""/>
+      <Unknown index="2998" dependencies=""/>
+      <Unknown index="2999" dependencies="2463"/>
+      <Unknown index="3000" dependencies="2463"/>
+      <Unknown index="3001" dependencies=""/>
+      <Unknown index="3002" dependencies=""/>
+      <Unknown index="3003" dependencies="2463"/>
+      <Unknown index="3004" dependencies="2463"/>
+      <Unknown index="3005" dependencies=""/>
+      <Unknown index="3006" dependencies=""/>
+      <Unknown index="3007" dependencies="2463"/>
+      <Unknown index="3008" dependencies="2463"/>
+      <Unknown index="3009" dependencies=""/>
+      <Unknown index="3010" dependencies=""/>
+      <Unknown index="3011" dependencies="2463"/>
+      <Unknown index="3012" dependencies="2463"/>
+      <Unknown index="3013" dependencies=""/>
+      <Unknown index="3014" dependencies=""/>
+      <Unknown index="3015" dependencies="2463"/>
+      <Unknown index="3016" dependencies="2463"/>
+      <Unknown index="3017" dependencies=""/>
+      <Unknown index="3018" dependencies=""/>
+      <Unknown index="3019" dependencies="2463"/>
+      <Unknown index="3020" dependencies="2463"/>
+      <Unknown index="3021" dependencies=""/>
+      <Unknown index="3022" dependencies=""/>
+      <Unknown index="3023" dependencies="2463"/>
+      <Unknown index="3024" dependencies="2463"/>
+      <Unknown index="3025" dependencies=""/>
+      <Unknown index="3026" dependencies=""/>
+      <Unknown index="3027" dependencies="2463"/>
+      <Unknown index="3028" dependencies="2463"/>
+      <Unknown index="3029" dependencies=""/>
+      <Unknown index="3030" dependencies=""/>
+      <Unknown index="3031" dependencies="2463"/>
+      <Unknown index="3032" dependencies="2463"/>
+      <Unknown index="3033" dependencies=""/>
+      <Unknown index="3034" dependencies=""/>
+      <Unknown index="3035" dependencies="2463"/>
+      <Unknown index="3036" dependencies="2463"/>
+      <Unknown index="3037" dependencies=""/>
+      <Unknown index="3038" dependencies=""/>
+      <Unknown index="3039" dependencies="2463"/>
+      <Unknown index="3040" dependencies="2463"/>
+      <Unknown index="3041" dependencies=""/>
+      <Unknown index="3042" dependencies=""/>
+      <Unknown index="3043" dependencies="2463"/>
+      <Unknown index="3044" dependencies="2463"/>
+      <Unknown index="3045" dependencies=""/>
+      <Unknown index="3046" dependencies=""/>
+      <Unknown index="3047" dependencies="2463"/>
+      <Unknown index="3048" dependencies="2463"/>
+      <Unknown index="3049" dependencies=""/>
+      <Unknown index="3050" dependencies=""/>
+      <Unknown index="3051" dependencies="2463"/>
+      <Unknown index="3052" dependencies="2463"/>
+      <Unknown index="3053" dependencies=""/>
+      <Unknown index="3054" dependencies=""/>
+      <Unknown index="3055" dependencies="2463"/>
+      <Unknown index="3056" dependencies="2463"/>
+      <Unknown index="3057" dependencies=""/>
+      <Unknown index="3058" dependencies=""/>
+      <Unknown index="3059" dependencies="2463"/>
+      <Unknown index="3060" dependencies="2463"/>
+      <Unknown index="3061" dependencies=""/>
+      <Unknown index="3062" dependencies=""/>
+      <Unknown index="3063" dependencies="2463"/>
+      <Unknown index="3064" dependencies="2463"/>
+      <Unknown index="3065" dependencies=""/>
+      <Unknown index="3066" dependencies=""/>
+      <Unknown index="3067" dependencies="2463"/>
+      <Unknown index="3068" dependencies="2463"/>
+      <Unknown index="3069" dependencies=""/>
+      <Unknown index="3070" dependencies=""/>
+      <Unknown index="3071" dependencies="2463"/>
+      <Unknown index="3072" dependencies="2463"/>
+      <Unknown index="3073" dependencies=""/>
+      <Unknown index="3074" dependencies=""/>
+      <Unknown index="3075" dependencies="2463"/>
+      <Unknown index="3076" dependencies="2463"/>
+      <Unknown index="3077" dependencies=""/>
+      <Unknown index="3078" dependencies=""/>
+      <Unknown index="3079" dependencies="2463"/>
+      <Unknown index="3080" dependencies="2463"/>
+      <Unknown index="3081" dependencies=""/>
+      <Unknown index="3082" dependencies=""/>
+      <Unknown index="3083" dependencies="2463"/>
+      <Unknown index="3084" dependencies="2463"/>
+      <Unknown index="3085" dependencies=""/>
+      <Unknown index="3086" dependencies=""/>
+      <Unknown index="3087" dependencies="2463"/>
+      <Unknown index="3088" dependencies="2463"/>
+      <Unknown index="3089" dependencies=""/>
+      <Unknown index="3090" dependencies=""/>
+      <Unknown index="3091" dependencies="2463"/>
+      <Unknown index="3092" dependencies="2463"/>
+      <Unknown index="3093" dependencies=""/>
+      <Unknown index="3094" dependencies=""/>
+      <Unknown index="3095" dependencies="2463"/>
+      <Unknown index="3096" dependencies="2463"/>
+      <Unknown index="3097" dependencies=""/>
+      <Unknown index="3098" dependencies=""/>
+      <Unknown index="3099" dependencies="2463"/>
+      <Unknown index="3100" dependencies="2463"/>
+      <Unknown index="3101" dependencies=""/>
+      <Unknown index="3102" dependencies=""/>
+      <Unknown index="3103" dependencies="2463"/>
+      <Unknown index="3104" dependencies="2463"/>
+      <Unknown index="3105" dependencies=""/>
+      <Unknown index="3106" dependencies=""/>
+      <Unknown index="3107" dependencies="2463"/>
+      <Unknown index="3108" dependencies="2463"/>
+      <Unknown index="3109" dependencies=""/>
+      <Unknown index="3110" dependencies=""/>
+      <Unknown index="3111" dependencies="2463"/>
+      <Unknown index="3112" dependencies="2463"/>
+      <Unknown index="3113" dependencies=""/>
+      <Unknown index="3114" dependencies=""/>
+      <Unknown index="3115" dependencies="2463"/>
+      <Unknown index="3116" dependencies="2463"/>
+      <Unknown index="3117" dependencies=""/>
+      <Unknown index="3118" dependencies=""/>
+      <Unknown index="3119" dependencies="2463"/>
+      <Unknown index="3120" dependencies="2463"/>
+      <Unknown index="3121" dependencies=""/>
+      <Unknown index="3122" dependencies=""/>
+      <Unknown index="3123" dependencies="2463"/>
+      <Unknown index="3124" dependencies="2463"/>
+      <Unknown index="3125" dependencies=""/>
+      <Unknown index="3126" dependencies=""/>
+      <Unknown index="3127" dependencies="2463"/>
+      <Unknown index="3128" dependencies="2463"/>
+      <Unknown index="3129" dependencies=""/>
+      <Unknown index="3130" dependencies=""/>
+      <Unknown index="3131" dependencies="2463"/>
+      <Unknown index="3132" dependencies="2463"/>
+      <Unknown index="3133" dependencies=""/>
+      <Unknown index="3134" dependencies=""/>
+      <Unknown index="3135" dependencies="2463"/>
+      <Unknown index="3136" dependencies="2463"/>
+      <Unknown index="3137" dependencies=""/>
+      <Unknown index="3138" dependencies=""/>
+      <Unknown index="3139" dependencies="2463"/>
+      <Unknown index="3140" dependencies="2463"/>
+      <Unknown index="3141" dependencies=""/>
+      <Unknown index="3142" dependencies=""/>
+      <Unknown index="3143" dependencies="2463"/>
+      <Unknown index="3144" dependencies="2463"/>
+      <Unknown index="3145" dependencies=""/>
+      <Unknown index="3146" dependencies=""/>
+      <Unknown index="3147" dependencies="2463"/>
+      <Unknown index="3148" dependencies="2463"/>
+      <Unknown index="3149" dependencies=""/>
+      <Unknown index="3150" dependencies=""/>
+      <Unknown index="3151" dependencies="2463"/>
+      <Unknown index="3152" dependencies="2463"/>
+      <Unknown index="3153" dependencies=""/>
+      <Unknown index="3154" dependencies=""/>
+      <Unknown index="3155" dependencies="2463"/>
+      <Unknown index="3156" dependencies="2463"/>
+      <Unknown index="3157" dependencies=""/>
+      <Unknown index="3158" dependencies=""/>
+      <Unknown index="3159" dependencies="2463"/>
+      <Unknown index="3160" dependencies="2463"/>
+      <Unknown index="3161" dependencies=""/>
+      <Unknown index="3162" dependencies=""/>
+      <Unknown index="3163" dependencies="2463"/>
+      <Unknown index="3164" dependencies="2463"/>
+      <Unknown index="3165" dependencies=""/>
+      <Unknown index="3166" dependencies=""/>
+      <Unknown index="3167" dependencies="2463"/>
+      <Unknown index="3168" dependencies="2463"/>
+      <Unknown index="3169" dependencies=""/>
+      <Unknown index="3170" dependencies=""/>
+      <Unknown index="3171" dependencies="2463"/>
+      <Unknown index="3172" dependencies="2463"/>
+      <Unknown index="3173" dependencies=""/>
+      <Unknown index="3174" dependencies=""/>
+      <Unknown index="3175" dependencies="2463"/>
+      <Unknown index="3176" dependencies="2463"/>
+      <Unknown index="3177" dependencies=""/>
+      <Unknown index="3178" dependencies=""/>
+      <Unknown index="3179" dependencies="2463"/>
+      <Unknown index="3180" dependencies="2463"/>
+      <Unknown index="3181" dependencies=""/>
+      <Unknown index="3182" dependencies=""/>
+      <Unknown index="3183" dependencies="2463"/>
+      <Unknown index="3184" dependencies="2463"/>
+      <Unknown index="3185" dependencies=""/>
+      <Unknown index="3186" dependencies=""/>
+      <Unknown index="3187" dependencies="2463"/>
+      <Unknown index="3188" dependencies="2463"/>
+      <Unknown index="3189" dependencies=""/>
+      <Unknown index="3190" dependencies=""/>
+      <Unknown index="3191" dependencies="2463"/>
+      <Unknown index="3192" dependencies="2463"/>
+      <Unknown index="3193" dependencies=""/>
+      <Unknown index="3194" dependencies=""/>
+      <Unknown index="3195" dependencies="2463"/>
+      <Unknown index="3196" dependencies="2463"/>
+      <Unknown index="3197" dependencies=""/>
+      <Unknown index="3198" dependencies=""/>
+      <Unknown index="3199" dependencies="2463"/>
+      <Unknown index="3200" dependencies="2463"/>
+      <Unknown index="3201" dependencies=""/>
+      <Unknown index="3202" dependencies=""/>
+      <Unknown index="3203" dependencies="2463"/>
+      <Unknown index="3204" dependencies="2463"/>
+      <Unknown index="3205" dependencies=""/>
+      <Unknown index="3206" dependencies=""/>
+      <Unknown index="3207" dependencies="2463"/>
+      <Unknown index="3208" dependencies="2463"/>
+      <Unknown index="3209" dependencies=""/>
+      <Unknown index="3210" dependencies=""/>
+      <Unknown index="3211" dependencies="2463"/>
+      <Unknown index="3212" dependencies="2463"/>
+      <Unknown index="3213" dependencies=""/>
+      <Unknown index="3214" dependencies=""/>
+      <Unknown index="3215" dependencies="2463"/>
+      <Unknown index="3216" dependencies="2463"/>
+      <Unknown index="3217" dependencies=""/>
+      <Unknown index="3218" dependencies=""/>
+      <Unknown index="3219" dependencies="2463"/>
+      <Unknown index="3220" dependencies="2463"/>
+      <Unknown index="3221" dependencies=""/>
+      <Unknown index="3222" dependencies=""/>
+      <Unknown index="3223" dependencies="2463"/>
+      <Unknown index="3224" dependencies="2463"/>
+      <Unknown index="3225" dependencies=""/>
+      <Unknown index="3226" dependencies=""/>
+      <Unknown index="3227" dependencies="2463"/>
+      <Unknown index="3228" dependencies="2463"/>
+      <Unknown index="3229" dependencies=""/>
+      <Unknown index="3230" dependencies=""/>
+      <Unknown index="3231" dependencies="2463"/>
+      <Unknown index="3232" dependencies="2463"/>
+      <Unknown index="3233" dependencies=""/>
+      <Unknown index="3234" dependencies=""/>
+      <Unknown index="3235" dependencies="2463"/>
+      <Unknown index="3236" dependencies="2463"/>
+      <Unknown index="3237" dependencies=""/>
+      <Unknown index="3238" dependencies=""/>
+      <Unknown index="3239" dependencies="2463"/>
+      <Unknown index="3240" dependencies="2463"/>
+      <Unknown index="3241" dependencies=""/>
+      <Unknown index="3242" dependencies=""/>
+      <Unknown index="3243" dependencies="2463"/>
+      <Unknown index="3244" dependencies="2463"/>
+      <Unknown index="3245" dependencies=""/>
+      <Unknown index="3246" dependencies=""/>
+      <Unknown index="3247" dependencies="2463"/>
+      <Unknown index="3248" dependencies="2463"/>
+      <Unknown index="3249" dependencies=""/>
+      <Unknown index="3250" dependencies=""/>
+      <Unknown index="3251" dependencies="2463"/>
+      <Unknown index="3252" dependencies="2463"/>
+      <Unknown index="3253" dependencies=""/>
+      <Unknown index="3254" dependencies=""/>
+      <Unknown index="3255" dependencies="2463"/>
+      <Unknown index="3256" dependencies="2463"/>
+      <Unknown index="3257" dependencies=""/>
+      <Unknown index="3258" dependencies=""/>
+      <Unknown index="3259" dependencies="2463"/>
+      <Unknown index="3260" dependencies="2463"/>
+      <Unknown index="3261" dependencies=""/>
+      <Unknown index="3262" dependencies=""/>
+      <Unknown index="3263" dependencies="2463"/>
+      <Unknown index="3264" dependencies="2463"/>
+      <Unknown index="3265" dependencies=""/>
+      <Unknown index="3266" dependencies=""/>
+      <Unknown index="3267" dependencies="2463"/>
+      <Unknown index="3268" dependencies="2463"/>
+      <Unknown index="3269" dependencies=""/>
+      <Unknown index="3270" dependencies=""/>
+      <Unknown index="3271" dependencies="2463"/>
+      <Unknown index="3272" dependencies="2463"/>
+      <Unknown index="3273" dependencies=""/>
+      <Unknown index="3274" dependencies=""/>
+      <Unknown index="3275" dependencies="2463"/>
+      <Unknown index="3276" dependencies="2463"/>
+      <Unknown index="3277" dependencies=""/>
+      <Unknown index="3278" dependencies=""/>
+      <Unknown index="3279" dependencies="2463"/>
+      <Unknown index="3280" dependencies="2463"/>
+      <Unknown index="3281" dependencies=""/>
+      <Unknown index="3282" dependencies=""/>
+      <Unknown index="3283" dependencies="2463"/>
+      <Unknown index="3284" dependencies="2463"/>
+      <Unknown index="3285" dependencies=""/>
+      <Unknown index="3286" dependencies=""/>
+      <Unknown index="3287" dependencies="2463"/>
+      <Unknown index="3288" dependencies="2463"/>
+      <Unknown index="3289" dependencies=""/>
+      <Unknown index="3290" dependencies=""/>
+      <Unknown index="3291" dependencies="2463"/>
+      <Unknown index="3292" dependencies="2463"/>
+      <Unknown index="3293" dependencies=""/>
+      <Unknown index="3294" dependencies=""/>
+      <Unknown index="3295" dependencies="2463"/>
+      <Unknown index="3296" dependencies="2463"/>
+      <Unknown index="3297" dependencies=""/>
+      <Unknown index="3298" dependencies=""/>
+      <Unknown index="3299" dependencies="2463"/>
+      <Unknown index="3300" dependencies="2463"/>
+      <Unknown index="3301" dependencies=""/>
+      <Unknown index="3302" dependencies=""/>
+      <Unknown index="3303" dependencies="2463"/>
+      <Unknown index="3304" dependencies="2463"/>
+      <Unknown index="3305" dependencies=""/>
+      <Unknown index="3306" dependencies=""/>
+      <Unknown index="3307" dependencies="2463"/>
+      <Unknown index="3308" dependencies="2463"/>
+      <Unknown index="3309" dependencies=""/>
+      <Unknown index="3310" dependencies=""/>
+      <Unknown index="3311" dependencies="2463"/>
+      <Unknown index="3312" dependencies="2463"/>
+      <Unknown index="3313" dependencies=""/>
+      <Unknown index="3314" dependencies=""/>
+      <Unknown index="3315" dependencies="2463"/>
+      <Unknown index="3316" dependencies="2463"/>
+      <Unknown index="3317" dependencies=""/>
+      <Unknown index="3318" dependencies=""/>
+      <Unknown index="3319" dependencies="2463"/>
+      <Unknown index="3320" dependencies="2463"/>
+      <Unknown index="3321" dependencies=""/>
+      <Unknown index="3322" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

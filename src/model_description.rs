@@ -4,13 +4,19 @@
 //! writes it with that guid, and fmi2Instantiate recomputes it from the resources it loads and
 //! refuses a mismatch.
 //!
-//! ModelStructure: every output is listed under `<Outputs>` with `dependencies=""` — outputs are
-//! read from the model's state, which only fmi2DoStep changes, so no output depends directly on
-//! an input at a communication point (no direct feedthrough). If an output that is computed
-//! from the current inputs is ever added, list those inputs here. `<InitialUnknowns>` holds
-//! exactly what FMI 2.0 §3.2.3 requires for co-simulation: the outputs with initial
-//! "approx" or "calculated" (this FMU has no calculated parameters), in index order, without
-//! a `dependencies` attribute (they may depend on every parameter and input start value).
+//! ModelStructure ([`model_structure`]): every output is listed under `<Outputs>` with
+//! `dependencies=""`. That is true of a co-simulation step: the outputs are read from the
+//! model's state, which only fmi2DoStep changes; an input set with fmi2SetReal/Integer/Boolean
+//! acts from the next step on, so no output depends directly on an input at a communication
+//! point (no direct feedthrough). If an output that is computed from the current inputs is ever
+//! added, list those inputs here. `<InitialUnknowns>` holds exactly what FMI 2.0 §3.2.3
+//! requires for co-simulation: the outputs with initial "approx" or "calculated" (this FMU has
+//! no calculated parameters), in index order, each with the knowns its value at the end of
+//! initialization depends on, from the variable table
+//! ([`VariableTable::initial_dependencies`]). Without the attribute an unknown would depend on
+//! every known, and an importer that builds the dependency graph (OMSimulator) would spend
+//! minutes on its million edges. `tests/model_structure.rs` checks both declarations against
+//! the model by perturbing every known.
 
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
 use quick_xml::Writer;
@@ -200,36 +206,27 @@ pub fn generate(table: &VariableTable, config: &TrainConfig, guid: &str) -> Stri
     x.end("ModelVariables");
 
     x.start("ModelStructure", &[]);
-    let outputs: Vec<usize> = table
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(k, _)| k + 1)
-        .collect();
-    if !outputs.is_empty() {
-        x.start("Outputs", &[]);
-        for &i in &outputs {
+    let structure = model_structure(table);
+    for (element, list) in [
+        ("Outputs", &structure.outputs),
+        ("InitialUnknowns", &structure.initial_unknowns),
+    ] {
+        if list.is_empty() {
+            continue;
+        }
+        x.start(element, &[]);
+        for (index, dependencies) in list {
+            let deps = dependencies
+                .iter()
+                .map(|k| k.to_string())
+                .collect::<Vec<_>>()
+                .join(" ");
             x.empty(
                 "Unknown",
-                &[("index", &i.to_string()), ("dependencies", "")],
+                &[("index", &index.to_string()), ("dependencies", &deps)],
             );
         }
-        x.end("Outputs");
-    }
-    let initial_unknowns: Vec<usize> = table
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| is_initial_unknown(v))
-        .map(|(k, _)| k + 1)
-        .collect();
-    if !initial_unknowns.is_empty() {
-        x.start("InitialUnknowns", &[]);
-        for &i in &initial_unknowns {
-            x.empty("Unknown", &[("index", &i.to_string())]);
-        }
-        x.end("InitialUnknowns");
+        x.end(element);
     }
     x.end("ModelStructure");
 
@@ -237,6 +234,44 @@ pub fn generate(table: &VariableTable, config: &TrainConfig, guid: &str) -> Stri
     let mut out = String::from_utf8(x.w.into_inner()).expect("the writer wrote UTF-8");
     out.push('\n');
     out
+}
+
+/// The `<ModelStructure>`: each unknown as (index, indices of the knowns it depends on), indices
+/// 1-based positions in ModelVariables, both in increasing order.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ModelStructure {
+    /// Every output, with the inputs it depends on at a communication point: none (see the
+    /// module's documentation).
+    pub outputs: Vec<(usize, Vec<usize>)>,
+    /// Every initial unknown, with the parameters and inputs its value at the end of
+    /// initialization depends on ([`VariableTable::initial_dependencies`]).
+    pub initial_unknowns: Vec<(usize, Vec<usize>)>,
+}
+
+/// The ModelStructure of `table`'s FMU.
+pub fn model_structure(table: &VariableTable) -> ModelStructure {
+    let index = |vr: u32| vr as usize + 1;
+    let rows = table.variables.iter();
+    ModelStructure {
+        outputs: rows
+            .clone()
+            .filter(|v| v.causality == Causality::Output)
+            .map(|v| (index(v.value_reference), Vec::new()))
+            .collect(),
+        initial_unknowns: rows
+            .filter(|v| is_initial_unknown(v))
+            .map(|v| {
+                let mut deps: Vec<usize> = table
+                    .initial_dependencies(v)
+                    .into_iter()
+                    .map(index)
+                    .collect();
+                deps.sort_unstable();
+                deps.dedup();
+                (index(v.value_reference), deps)
+            })
+            .collect(),
+    }
 }
 
 /// FMI 2.0 §3.2.3, co-simulation: outputs with initial approx/calculated are initial unknowns.

@@ -725,6 +725,23 @@ impl VariableTable {
         }
     }
 
+    /// The knowns (parameters, inputs; value references) that `output`'s value at the end of
+    /// initialization depends on ([`initial_dependencies_of`]).
+    pub fn initial_dependencies(&self, output: &Variable) -> Vec<u32> {
+        initial_dependencies_of(output.accessor)
+            .iter()
+            .map(|&known| {
+                self.variables
+                    .iter()
+                    .find(|v| v.accessor == known)
+                    .unwrap_or_else(|| {
+                        panic!("{}: its known {known:?} is not in the table", output.name)
+                    })
+                    .value_reference
+            })
+            .collect()
+    }
+
     /// The row of a name.
     pub fn by_name(&self, name: &str) -> Option<&Variable> {
         self.variables.iter().find(|v| v.name == name)
@@ -1496,6 +1513,24 @@ fn get_integer(model: &Model, accessor: Accessor) -> i32 {
         Accessor::AirScatterSeed => air_settings(model).scatter_seed as i32,
         Accessor::BrakeHandle(k) => model.inputs().brake_handle[k],
         _ => unreachable!("not an Integer accessor: {accessor:?}"),
+    }
+}
+
+/// The knowns an output's value at the end of initialization depends on, as the structure of
+/// [`Model::initialize`] gives them: every vehicle at `v0` at its place in the formation with the
+/// couplers centred in their slack (no force, no stroke), accelerations, brake forces, running
+/// maxima and arrival times cleared, the focused vehicles at rest in their static equilibrium
+/// on the rigid or the elastic track (irregularities, friction and the brake reach them from
+/// the first step), the air brake charged to its regulated pressure and released. No output
+/// depends on an input at initialization: inputs act from the first step on. The test
+/// `tests/model_structure.rs` perturbs every known and checks this list holds every change.
+fn initial_dependencies_of(output: Accessor) -> &'static [Accessor] {
+    use Accessor::*;
+    match output {
+        Speed(_) | TrainSpeed | TrainStopped => &[InitialSpeed],
+        FocusWheel(_) | CouplerSwing(_) | FocusBody(_) => &[TrackElastic],
+        AirBp(_) | AirAr(_) => &[AirRegulatedPressure],
+        _ => &[],
     }
 }
 

@@ -245,8 +245,28 @@ fn xml_parses_and_says_what_the_table_says() {
         .map(|a| a["index"].clone())
         .collect();
     assert_eq!(initial, expected);
-    assert!(p
-        .initial_unknowns
-        .iter()
-        .all(|a| !a.contains_key("dependencies")));
+    // Every initial unknown says what it depends on (a missing attribute would mean "on every
+    // known", which makes importers that build the dependency graph take minutes): knowns only
+    // (parameters with initial="exact", inputs), ascending, as the generator's structure says.
+    let structure = model_description::model_structure(&table);
+    assert_eq!(structure.initial_unknowns.len(), p.initial_unknowns.len());
+    for (a, (index, deps)) in p.initial_unknowns.iter().zip(&structure.initial_unknowns) {
+        assert_eq!(a["index"], index.to_string());
+        let listed: Vec<usize> = a["dependencies"]
+            .split_whitespace()
+            .map(|k| k.parse().unwrap())
+            .collect();
+        assert_eq!(&listed, deps);
+        assert!(
+            listed.windows(2).all(|w| w[0] < w[1]),
+            "ascending: {listed:?}"
+        );
+        for k in listed {
+            let (sv, _, _) = &p.variables[k - 1];
+            let known = sv["causality"] == "input"
+                || (sv["causality"] == "parameter"
+                    && sv.get("initial").map(String::as_str) == Some("exact"));
+            assert!(known, "index {k} ({}) is not a known", sv["name"]);
+        }
+    }
 }

@@ -502,7 +502,11 @@ fn the_built_fmu_through_a_second_importer_matches_the_model_run_directly() {
     let Some(fmu) = fmu_path() else {
         return;
     };
+    // Load times, for the record (issue 21; shown with --nocapture, not asserted: the machine
+    // is shared).
+    let loading = std::time::Instant::now();
     let imp = Importer::load(&fmu);
+    let loaded = loading.elapsed();
     let md = &imp.md;
     assert_eq!(md.fmi_version, "2.0");
     assert_eq!(md.model_identifier, "HeavyHaulTrain");
@@ -567,7 +571,13 @@ fn the_built_fmu_through_a_second_importer_matches_the_model_run_directly() {
 
     let mut compared = 0usize;
     for (what, sc) in scenarios(config.vehicle_count(), config.stations.len()) {
+        let instantiating = std::time::Instant::now();
         let fmu = imp.instantiate("second importer");
+        eprintln!(
+            "second importer: unzip + modelDescription + dlopen {:.3} s, fmi2Instantiate {:.3} s",
+            loaded.as_secs_f64(),
+            instantiating.elapsed().as_secs_f64()
+        );
         let setup: SetupExperiment = imp.lib.get("fmi2SetupExperiment");
         fmu.ok(unsafe { setup(fmu.c, 0, 0.0, 0.0, 0, 0.0) }, "setup");
         fmu.call("fmi2EnterInitializationMode");
