@@ -27,3 +27,7 @@ cargo run --release -p fmu-build
 .venv/bin/python examples/run_scenarios.py --fmu target/fmu/HeavyHaulTrain.fmu \
     --out results/scenarios scenarios/line_conditions.toml scenarios/level_slow_wave.toml \
     scenarios/unit_1x10kt.toml scenarios/empty_wagons.toml scenarios/sensitivity
+# The air brake as an FMU of its own driving the train FMU, as an SSP system (about 20 s):
+# emergency braking from 80 km/h, compared with the train FMU on its built-in air brake.
+.venv/bin/python examples/brake_system/brake_system.py --out results/brake_system \
+    --train-fmu target/fmu/HeavyHaulTrain.fmu --brake-fmu target/fmu/HeavyHaulBrake.fmu

@@ -69,6 +69,54 @@ pub mod handle {
 /// cells, and the fastest BC rise (the first stage, ~175 kPa/s) moves 1.75 kPa in it.
 pub const AIR_COUPLING_INTERVAL: f64 = 0.01;
 
+/// What a model instance simulates: the train (the longitudinal train, its focused 3D vehicles
+/// and, with `brake.source = 3`, its air brake), or the train's air brake alone, whose BC
+/// pressures another model (the train FMU with `brake.source = 1`) takes as inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ModelKind {
+    Train,
+    BrakeSystem,
+}
+
+/// The file in an FMU's resources that says which model it is (absent: the train):
+/// `model = "HeavyHaulBrake"` for the brake system alone. Written by fmu-build.
+pub const FMU_KIND_FILE: &str = "fmu.toml";
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FmuKindFile {
+    model: String,
+}
+
+impl ModelKind {
+    /// The kind of the FMU whose resources are `dir` ([`FMU_KIND_FILE`]).
+    pub fn of_resources(dir: &std::path::Path) -> Result<ModelKind, String> {
+        let path = dir.join(FMU_KIND_FILE);
+        if !path.exists() {
+            return Ok(ModelKind::Train);
+        }
+        let file: FmuKindFile = crate::config::load_toml(&path).map_err(|e| e.message)?;
+        [ModelKind::Train, ModelKind::BrakeSystem]
+            .into_iter()
+            .find(|k| k.fmu_name() == file.model)
+            .ok_or_else(|| {
+                format!(
+                    "in '{}': field 'model' is '{}'; this library is 'HeavyHaulTrain' or 'HeavyHaulBrake'",
+                    path.display(),
+                    file.model
+                )
+            })
+    }
+
+    /// The FMU's modelName and modelIdentifier (the name of its shared library).
+    pub fn fmu_name(self) -> &'static str {
+        match self {
+            ModelKind::Train => "HeavyHaulTrain",
+            ModelKind::BrakeSystem => "HeavyHaulBrake",
+        }
+    }
+}
+
 /// Where the gradient under each vehicle comes from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum ProfileSource {
@@ -257,6 +305,11 @@ pub struct AirData {
     pub bc: Vec<f64>,
     /// Time each vehicle's brake application arrived [s] (−1 before it has).
     pub arrival: Vec<f64>,
+    /// The brake system alone ([`ModelKind::BrakeSystem`]): each vehicle's BC pressure as the
+    /// train's brake acts at it over the last communication step [Pa] — the mean of each
+    /// coupling interval's ends, averaged over the step's intervals (empty for the train, which
+    /// uses the interval means inside its step).
+    pub bc_step_mean: Vec<f64>,
 }
 
 /// Everything that changes while the model runs: the FMU state that get/set/serialize copy.
@@ -334,6 +387,7 @@ struct Held {
 /// One instance of the longitudinal train model.
 #[derive(Debug, Clone)]
 pub struct Model {
+    kind: ModelKind,
     config: Arc<TrainConfig>,
     train: Arc<Train>,
     data: ModelData,
@@ -402,6 +456,7 @@ impl Model {
                 ar: vec![0.0; n],
                 bc: vec![0.0; n],
                 arrival: vec![-1.0; n],
+                bc_step_mean: Vec::new(),
             };
             write_air(a, &mut data.air);
         }
@@ -424,6 +479,7 @@ impl Model {
             dynamic_brake: vec![0.0; n],
         };
         Model {
+            kind: ModelKind::Train,
             held_next: held.clone(),
             held,
             backup: (
@@ -445,6 +501,28 @@ impl Model {
             train,
             config,
         }
+    }
+
+    /// The train's air brake alone (brake pipe, valves, radio, EOT), for the brake-system FMU:
+    /// its inputs are the handles and the EOT vent, its outputs the pressures; the train's
+    /// dynamics are not run. Refused if the formation's resources have no air brake.
+    pub fn brake_system(config: Arc<TrainConfig>) -> Result<Model, String> {
+        if config.air_brake.is_none() {
+            return Err(format!(
+                "formation '{}' has no air brake (resources brake/air_brake.toml), so it has no brake system to simulate",
+                config.formation.name
+            ));
+        }
+        let mut m = Model::new(config);
+        m.kind = ModelKind::BrakeSystem;
+        m.data.parameters.brake_source = BrakeSource::Air;
+        m.data.air.bc_step_mean = m.data.air.bc.clone();
+        m.start.clone_from(&m.data);
+        Ok(m)
+    }
+
+    pub fn kind(&self) -> ModelKind {
+        self.kind
     }
 
     pub fn config(&self) -> &TrainConfig {
@@ -552,6 +630,9 @@ impl Model {
                 self.data.air.applied_handle = initial_applied_handles(n_loco);
                 self.data.air.applied_reduction = vec![0.0; n_loco];
                 write_air(&a, &mut self.data.air);
+                if self.kind == ModelKind::BrakeSystem {
+                    self.data.air.bc_step_mean.clone_from(&self.data.air.bc);
+                }
                 self.air = Some(a);
                 self.air_synced = true;
             }
@@ -651,6 +732,9 @@ impl Model {
             });
         }
         let dt = h / steps as f64;
+        if self.kind == ModelKind::BrakeSystem {
+            return self.step_brake_system(t, h, steps, dt);
+        }
         let air_on = self.data.parameters.brake_source == BrakeSource::Air;
         if air_on {
             self.prepare_air()?;
@@ -817,6 +901,56 @@ impl Model {
             *f = self.scratch.retarding_force[i] * self.scratch.brake_share[i];
         }
         self.record_coupler_peaks();
+        Ok(())
+    }
+
+    /// [`do_step`](Self::do_step) of the brake system alone: the air brake over the same
+    /// coupling intervals as inside the train's step (so that the train FMU fed with
+    /// `bc_step_mean` at 10 ms steps brakes exactly as with its own air brake).
+    fn step_brake_system(&mut self, t: f64, h: f64, steps: u64, dt: f64) -> Result<(), StepError> {
+        self.prepare_air()?;
+        let chunk = ((AIR_COUPLING_INTERVAL / dt) * (1.0 + 1e-9))
+            .floor()
+            .max(1.0) as u64;
+        let a = self
+            .air
+            .as_mut()
+            .expect("prepare_air checked the air brake");
+        let mean = &mut self.data.air.bc_step_mean;
+        let mut k = 0;
+        let mut weight = 0.0;
+        while k < steps {
+            let n = chunk.min(steps - k);
+            let interval = n as f64 * dt;
+            for (i, p) in self.air_bc_start.iter_mut().enumerate() {
+                *p = a.bc_pressure(i);
+            }
+            a.step(interval);
+            for (i, m) in mean.iter_mut().enumerate() {
+                let p = (0.5 * (self.air_bc_start[i] + a.bc_pressure(i))).max(0.0);
+                // A step of one interval gives that interval's mean exactly.
+                *m = if weight == 0.0 {
+                    p
+                } else {
+                    (*m * weight + p * interval) / (weight + interval)
+                };
+            }
+            weight += interval;
+            k += n;
+        }
+        if let Some(quantity) = self.first_non_finite_air(true) {
+            self.air_synced = false;
+            self.data.air.bc_step_mean.clone_from(&self.data.air.bc);
+            return Err(StepError::NonFinite { quantity, time: t });
+        }
+        self.data.time = t + h;
+        let a = self.air.as_ref().expect("checked above");
+        let d = &mut self.data.air;
+        write_air(a, d);
+        d.applied_handle
+            .copy_from_slice(&self.data.inputs.brake_handle);
+        d.applied_reduction
+            .copy_from_slice(&self.data.inputs.service_reduction);
         Ok(())
     }
 

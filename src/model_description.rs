@@ -24,11 +24,12 @@ use quick_xml::Writer;
 use crate::config::TrainConfig;
 use crate::fmi::logging::Category;
 use crate::hash::content_guid;
+use crate::model::ModelKind;
 use crate::variables::{Causality, Initial, Start, VarType, Variable, VariableTable, UNITS};
 
-pub const MODEL_NAME: &str = "HeavyHaulTrain";
-/// The co-simulation model identifier: also the name of the shared library in `binaries/`.
-pub const MODEL_IDENTIFIER: &str = "HeavyHaulTrain";
+// modelName and modelIdentifier (also the name of the shared library in `binaries/`) are the
+// table's kind's: `ModelKind::fmu_name`. Both FMUs carry the same library (one FMI glue), which
+// tells from its resources (`FMU_KIND_FILE`) which model an instance is.
 /// DefaultExperiment: long enough for the default emergency-braking run to reach standstill.
 pub const DEFAULT_STOP_TIME: f64 = 150.0;
 /// DefaultExperiment: the preferred communication step [s].
@@ -122,17 +123,24 @@ pub fn generate(table: &VariableTable, config: &TrainConfig, guid: &str) -> Stri
     x.event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)));
     x.comment("Generated from the variable table of heavy_haul_train (src/variables.rs) for one formation; do not edit by hand");
 
-    let description = if config.formation.description.is_empty() {
+    let train = if config.formation.description.is_empty() {
         config.formation.name.clone()
     } else {
         config.formation.description.clone()
     };
+    let description = match table.kind {
+        ModelKind::Train => train,
+        ModelKind::BrakeSystem => format!(
+            "The air brake alone (brake pipe, 120 valves, locomotive brake valves, radio, EOT) of: {train}"
+        ),
+    };
+    let name = table.kind.fmu_name();
     let tool = generation_tool();
     x.start(
         "fmiModelDescription",
         &[
             ("fmiVersion", "2.0"),
-            ("modelName", MODEL_NAME),
+            ("modelName", name),
             ("guid", guid),
             ("description", &description),
             ("version", env!("CARGO_PKG_VERSION")),
@@ -146,7 +154,7 @@ pub fn generate(table: &VariableTable, config: &TrainConfig, guid: &str) -> Stri
     x.empty(
         "CoSimulation",
         &[
-            ("modelIdentifier", MODEL_IDENTIFIER),
+            ("modelIdentifier", name),
             ("needsExecutionTool", "false"),
             ("canHandleVariableCommunicationStepSize", "true"),
             ("canInterpolateInputs", "false"),

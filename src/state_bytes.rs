@@ -9,8 +9,8 @@ use std::fmt;
 use crate::brake::air::params::AirSettings;
 use crate::hash::fnv1a_64;
 use crate::model::{
-    AirData, BrakeSource, FocusData, Inputs, Model, ModelData, Parameters, ProfileSource,
-    VehicleOutputs,
+    AirData, BrakeSource, FocusData, Inputs, Model, ModelData, ModelKind, Parameters,
+    ProfileSource, VehicleOutputs,
 };
 use crate::profile::VerticalProfile;
 use crate::solver::CouplerPeaks;
@@ -18,7 +18,7 @@ use crate::train::TrainState;
 
 const MAGIC: &[u8; 8] = b"HHTSTATE";
 /// Version of the byte layout; bump it whenever `ModelData` or its order changes.
-pub const STATE_FORMAT_VERSION: u32 = 5;
+pub const STATE_FORMAT_VERSION: u32 = 6;
 const HEADER_LEN: usize = 8 + 4 + 8 + 8;
 
 #[derive(Debug, Clone, PartialEq)]
@@ -275,6 +275,8 @@ fn write_data(w: &mut Writer, d: &ModelData) {
     w.f64s(&a.ar);
     w.f64s(&a.bc);
     w.f64s(&a.arrival);
+    // Format 6: the brake system alone's BC step means (empty for the train).
+    w.f64s(&a.bc_step_mean);
 }
 
 fn read_data(r: &mut Reader<'_>) -> Result<ModelData, StateError> {
@@ -389,6 +391,7 @@ fn read_data(r: &mut Reader<'_>) -> Result<ModelData, StateError> {
         ar: r.f64s()?,
         bc: r.f64s()?,
         arrival: r.f64s()?,
+        bc_step_mean: r.f64s()?,
     };
     Ok(ModelData {
         air,
@@ -409,7 +412,17 @@ fn check_shape(model: &Model, d: &ModelData) -> Result<(), StateError> {
     let n_loco = c.locomotives.len();
     let air_n = if c.air_brake.is_some() { n } else { 0 };
     let air_loco = if c.air_brake.is_some() { n_loco } else { 0 };
-    let checks: [(&str, usize, usize); 25] = [
+    let step_mean_n = if model.kind() == ModelKind::BrakeSystem {
+        n
+    } else {
+        0
+    };
+    let checks: [(&str, usize, usize); 26] = [
+        (
+            "BC step means (the brake-system FMU's; the train FMU has none)",
+            d.air.bc_step_mean.len(),
+            step_mean_n,
+        ),
         ("brake handles", d.inputs.brake_handle.len(), n_loco),
         (
             "service reductions",

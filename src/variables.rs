@@ -6,7 +6,8 @@
 use std::fmt;
 
 use crate::model::{
-    check_handle_input, handle, BrakeSource, Model, ProfileSource, MAX_BC_PRESSURE, MAX_GRADIENT,
+    check_handle_input, handle, BrakeSource, Model, ModelKind, ProfileSource, MAX_BC_PRESSURE,
+    MAX_GRADIENT,
 };
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -156,6 +157,8 @@ pub enum Accessor {
     AirAr(usize),
     AirBc(usize),
     AirArrival(usize),
+    /// The brake system alone: BC pressure the train's brake acts at over the last step.
+    AirBcStepMean(usize),
 }
 
 /// One row of the table.
@@ -310,6 +313,8 @@ impl fmt::Display for VarError {
 /// The table of one formation's variables; the value reference of a row is its position.
 #[derive(Debug, Clone, PartialEq)]
 pub struct VariableTable {
+    /// Which FMU the table is of (its modelName and modelIdentifier).
+    pub kind: ModelKind,
     pub variables: Vec<Variable>,
 }
 
@@ -399,6 +404,18 @@ impl VariableTable {
         let mut b = Builder {
             variables: Vec::new(),
         };
+        if model.kind() == ModelKind::BrakeSystem {
+            // The air brake alone: only its own variables.
+            let base = config
+                .air_brake
+                .as_ref()
+                .expect("Model::brake_system requires an air brake");
+            push_air_variables(&mut b, model, base);
+            return VariableTable {
+                kind: ModelKind::BrakeSystem,
+                variables: b.variables,
+            };
+        }
 
         b.push(
             "v0".into(),
@@ -710,6 +727,7 @@ impl VariableTable {
         }
 
         VariableTable {
+            kind: ModelKind::Train,
             variables: b.variables,
         }
     }
@@ -1202,6 +1220,9 @@ fn push_air_variables(b: &mut Builder, model: &Model, base: &crate::brake::air::
     use VarType::{Boolean, Integer, Real};
     let config = model.config();
     let l = &base.locomotive;
+    // In the train FMU these variables act only with the air brake selected.
+    let in_train = model.kind() == ModelKind::Train;
+    let when_selected = if in_train { "; brake.source = 3" } else { "" };
     let regulated_min = (l.max_service_reduction + 100e3).max(300e3);
     let regulated_max = base.supply.main_reservoir_pressure - 50e3;
     b.push(
@@ -1306,7 +1327,7 @@ fn push_air_variables(b: &mut Builder, model: &Model, base: &crate::brake::air::
             None,
             None,
             format!(
-                "Brake handle of locomotive {} (vehicle {}; brake.source = 3): {follow}1 = release, \
+                "Brake handle of locomotive {} (vehicle {}{when_selected}): {follow}1 = release, \
                  2 = running, 3 = service (reduction loco[{}].service_reduction), 4 = emergency{}; \
                  a change acts at the next step{}",
                 k + 1,
@@ -1331,7 +1352,7 @@ fn push_air_variables(b: &mut Builder, model: &Model, base: &crate::brake::air::
             Some("kPa"),
             format!(
                 "Brake-pipe reduction of locomotive {}'s service position (acts while \
-                 loco[{}].brake_handle = 3; brake.source = 3)",
+                 loco[{}].brake_handle = 3{when_selected})",
                 k + 1,
                 k + 1
             ),
@@ -1346,9 +1367,10 @@ fn push_air_variables(b: &mut Builder, model: &Model, base: &crate::brake::air::
         Input,
         None,
         None,
-        "Command to the end-of-train device to vent the brake pipe at the rear (opens after \
-         air.eot_delay; brake.source = 3)"
-            .into(),
+        format!(
+            "Command to the end-of-train device to vent the brake pipe at the rear (opens after \
+             air.eot_delay{when_selected})"
+        ),
         A::EotVent,
         model,
     );
@@ -1389,19 +1411,34 @@ fn push_air_variables(b: &mut Builder, model: &Model, base: &crate::brake::air::
             "time its brake application arrived (BC above the arrival threshold; -1 before)",
         ),
     ];
+    let step_mean: Row = (
+        "bc_step_mean",
+        A::AirBcStepMean,
+        "Pa",
+        Some("kPa"),
+        "brake-cylinder pressure as a train model holding it over the last communication step \
+         should take it: the mean of each 10 ms interval's ends, averaged over the step (connect \
+         it to the train FMU's vehicle[i].bc_pressure)",
+    );
+    let rows: &[Row] = if in_train {
+        &rows
+    } else {
+        &[rows[0], rows[1], rows[2], step_mean, rows[3]]
+    };
+    let prefix = if in_train {
+        "Air brake (brake.source = 3; else the charged, released values)"
+    } else {
+        "Air brake"
+    };
     for i in 0..config.vehicle_count() {
-        for (name, accessor, unit, display, what) in &rows {
+        for (name, accessor, unit, display, what) in rows {
             b.push(
                 format!("vehicle[{}].air.{name}", i + 1),
                 Real,
                 Output,
                 Some(unit),
                 *display,
-                format!(
-                    "Air brake (brake.source = 3; else the charged, released values): vehicle \
-                     {}'s {what}",
-                    i + 1
-                ),
+                format!("{prefix}: vehicle {}'s {what}", i + 1),
                 accessor(i),
                 model,
             );
@@ -1477,6 +1514,7 @@ fn get_real(model: &Model, accessor: Accessor) -> f64 {
         AirAr(i) => d.air.ar[i],
         AirBc(i) => d.air.bc[i],
         AirArrival(i) => d.air.arrival[i],
+        AirBcStepMean(i) => d.air.bc_step_mean[i],
         BrakeSource
         | StationVehicle(_)
         | ProfileSource

@@ -45,6 +45,29 @@ fn generated_xml_equals_the_golden_copy() {
 }
 
 #[test]
+fn the_brake_systems_xml_equals_its_golden_copy() {
+    let (config, _) = default_table();
+    let model = Model::brake_system(config.clone()).unwrap();
+    let table = VariableTable::for_model(&model);
+    let xml = model_description::model_description(&table, &config);
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("modelDescription")
+        .join("HeavyHaulBrake.xml");
+    let golden = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        xml == golden,
+        "{} differs from the generator's output; regenerate with\n  cargo run --release -p fmu-build -- --write-golden",
+        path.display()
+    );
+    let p = parse(&xml);
+    assert_eq!(p.root["modelName"], "HeavyHaulBrake");
+    assert_eq!(p.cosim["modelIdentifier"], "HeavyHaulBrake");
+    // Another FMU than the train's: another guid.
+    let (_, train) = default_table();
+    assert_ne!(guid(&table, &config), guid(&train, &config));
+}
+
+#[test]
 fn guid_is_the_content_hash_and_tracks_start_values() {
     let (config, table) = default_table();
     let g = guid(&table, &config);

@@ -16,7 +16,7 @@ use heavy_haul_train::fmi::*;
 use heavy_haul_train::model_description;
 use heavy_haul_train::variables::{Causality, Start, VarType, Variable};
 
-use fmi_support::{default_formation, tmp_root, Fmu, Formation, Snapshot};
+use fmi_support::{default_brake_system, default_formation, tmp_root, Fmu, Formation, Snapshot};
 
 /// A value of a variable, typed.
 #[derive(Clone, Copy, Debug)]
@@ -225,16 +225,40 @@ fn pattern(name: &str) -> String {
     out
 }
 
+/// The brake-system FMU has one configuration: the air brake.
+const BRAKE_BASES: &[(&str, Base)] = &[("brake system", &[])];
+
 #[test]
 fn issue_21_initial_unknowns_declare_every_known_they_depend_on() {
     let root = tmp_root("model-structure-init");
-    let f = default_formation(&root);
-    let (_, declared_initial) = declared(&f);
+    check_initial_dependencies(&default_formation(&root), BASES);
+}
+
+#[test]
+fn issue_21_the_brake_systems_initial_unknowns_declare_their_knowns() {
+    let root = tmp_root("model-structure-init-brake");
+    check_initial_dependencies(&default_brake_system(&root), BRAKE_BASES);
+}
+
+#[test]
+fn issue_21_no_output_depends_directly_on_an_input() {
+    let root = tmp_root("model-structure-outputs");
+    check_no_feedthrough(&default_formation(&root), BASES);
+}
+
+#[test]
+fn issue_21_no_output_of_the_brake_system_depends_directly_on_an_input() {
+    let root = tmp_root("model-structure-outputs-brake");
+    check_no_feedthrough(&default_brake_system(&root), BRAKE_BASES);
+}
+
+fn check_initial_dependencies(f: &Formation, bases: &[(&str, Base)]) {
+    let (_, declared_initial) = declared(f);
     let name = |vr: u32| f.table.variables[vr as usize].name.clone();
     let mut perturbed_somewhere = BTreeSet::new();
     let mut missing = Vec::new();
-    for &(label, base) in BASES {
-        let (observed, refused) = observed_initial_dependencies(&f, base);
+    for &(label, base) in bases {
+        let (observed, refused) = observed_initial_dependencies(f, base);
         eprintln!(
             "{label}: {} knowns perturbed, {} refused ({})",
             observed.len(),
@@ -246,7 +270,6 @@ fn issue_21_initial_unknowns_declare_every_known_they_depend_on() {
                 .collect::<Vec<_>>()
                 .join(", ")
         );
-        eprintln!("  refused: {refused:?}");
         let mut groups: BTreeMap<(String, String), usize> = BTreeMap::new();
         for (known, outputs) in &observed {
             perturbed_somewhere.insert(*known);
@@ -293,22 +316,21 @@ fn issue_21_initial_unknowns_declare_every_known_they_depend_on() {
         .map(|&k| name(k))
         .collect();
     assert!(never.is_empty(), "knowns no base could perturb: {never:?}");
-    // Sparse: far from every unknown on every known.
+    // Sparse: far from every unknown on every known (the train: 0.07 %, the brake system, with
+    // 12 knowns, 3 %), and no unknown on more than two knowns.
     let edges: usize = declared_initial.values().map(|d| d.len()).sum();
     let full = declared_initial.len() * knowns.len();
     eprintln!("declared initial dependencies: {edges} of {full} possible");
-    assert!(edges * 50 < full, "{edges} of {full}: not sparse");
+    assert!(edges * 10 < full, "{edges} of {full}: not sparse");
+    assert!(declared_initial.values().all(|d| d.len() <= 2));
 }
 
-#[test]
-fn issue_21_no_output_depends_directly_on_an_input() {
-    let root = tmp_root("model-structure-outputs");
-    let f = default_formation(&root);
-    let (declared_outputs, _) = declared(&f);
+fn check_no_feedthrough(f: &Formation, bases: &[(&str, Base)]) {
+    let (declared_outputs, _) = declared(f);
     assert!(declared_outputs.values().all(|d| d.is_empty()));
     let name = |vr: u32| f.table.variables[vr as usize].name.clone();
-    for &(label, base) in BASES {
-        let fmu = in_initialization(&f, base);
+    for &(label, base) in bases {
+        let fmu = in_initialization(f, base);
         unsafe { fmu.ok(fmi2ExitInitializationMode(fmu.c), "exit init") };
         // At the start and after a second of steps (the emergency brake applied, the train
         // decelerating, the focused vehicles moving).
@@ -353,7 +375,7 @@ fn issue_21_no_output_depends_directly_on_an_input() {
                     fmu.log.take();
                     continue;
                 };
-                let mut outputs = changed(&f, &reference, &fmu.snapshot());
+                let mut outputs = changed(f, &reference, &fmu.snapshot());
                 outputs.retain(|&o| !is_known(&f.table.variables[o as usize]));
                 assert!(
                     outputs.is_empty(),

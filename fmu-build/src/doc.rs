@@ -4,9 +4,7 @@ use std::collections::BTreeSet;
 use std::fmt::Write;
 
 use heavy_haul_train::config::TrainConfig;
-use heavy_haul_train::model_description::{
-    format_real, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, MODEL_NAME,
-};
+use heavy_haul_train::model_description::{format_real, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME};
 use heavy_haul_train::variables::{Causality, Start, VarType, Variable, VariableTable};
 
 fn esc(s: &str) -> String {
@@ -618,7 +616,7 @@ pre {{ background: #f6f6f6; padding: 0.8em; overflow-x: auto; }}
 Locomotives (vehicle indices): {locos}. Brake measuring stations (vehicle indices): {stations}.<br>
 FMU version {version}, guid <code>{guid}</code>, {nvars} variables.</p>
 "#,
-        model = MODEL_NAME,
+        model = table.kind.fmu_name(),
         name = esc(&f.name),
         desc = esc(&f.description),
         count = config.vehicle_count(),
@@ -716,6 +714,102 @@ logStatusDiscard, logStatusError, logStatusFatal, logCalls, logAll; error messag
         script = esc(&example_script(config)),
     )
     .unwrap();
+    h
+}
+
+/// documentation/index.html of the brake-system FMU (the train's air brake alone).
+pub fn brake_index_html(
+    table: &VariableTable,
+    config: &TrainConfig,
+    guid: &str,
+    estimates: &[Estimate],
+) -> String {
+    let mut h = String::new();
+    let f = &config.formation;
+    let locos: Vec<String> = config
+        .locomotives
+        .iter()
+        .map(|&i| (i + 1).to_string())
+        .collect();
+    write!(
+        h,
+        r#"<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>{model} — {name}</title>
+<style>
+body {{ font-family: sans-serif; max-width: 70em; margin: 1em auto; padding: 0 1em; line-height: 1.4; }}
+table {{ border-collapse: collapse; font-size: 90%; margin-bottom: 1.5em; }}
+th, td {{ border: 1px solid #bbb; padding: 0.2em 0.5em; vertical-align: top; text-align: left; }}
+th {{ background: #eee; }}
+pre {{ background: #f6f6f6; padding: 0.8em; overflow-x: auto; }}
+</style>
+</head>
+<body>
+<h1>{model}: the air brake of a heavy-haul train (FMI 2.0 co-simulation)</h1>
+<p>Formation <b>{name}</b>: {desc}.<br>
+{count} vehicles ({formation}); locomotives (vehicle indices): {locos}.<br>
+FMU version {version}, guid <code>{guid}</code>, {nvars} variables.</p>
+<h2>What the FMU computes</h2>
+<p>The train's air brake alone, the same code as the built-in air brake of HeavyHaulTrain.fmu
+(<code>brake.source</code> = 3): the brake pipe along the whole train as 1-D isothermal compressible flow
+with wall friction, hose and branch losses; a 120-type distributing valve per wagon (service with quick
+service, emergency with local venting, two-stage brake-cylinder rise with a switch pressure that can
+scatter from valve to valve, release and recharge); each locomotive's brake valve (emergency, service
+reduction at a set rate, release, recharge to the regulated pressure); radio distributed power (the
+remotes repeat the lead's handle after <code>air.radio_delay</code>, or never with
+<code>air.radio_lost</code>); the end-of-train vent. The train's motion does not act on the brake, so the
+coupling to a train model is one way: the brake's BC pressures are the train's inputs.</p>
+<p><b>Coupling to the train FMU.</b> Connect <code>vehicle[i].air.bc_step_mean</code> to
+HeavyHaulTrain.fmu's <code>vehicle[i].bc_pressure</code> (with its <code>brake.source</code> = 1). Step the
+brake first over [t, t+h], then the train over the same interval with those pressures: the
+<code>bc_step_mean</code> outputs are the pressures over the step as the train's own air brake applies
+them (the mean of each 10 ms interval's ends). At h = 10 ms the pair then brakes bit for bit as the
+train FMU with its built-in air brake.</p>
+<p><b>Numerics.</b> Inside a communication step the brake advances in intervals of at most 10 ms; the
+brake pipe steps explicitly at its stable step within each. fmi2DoStep lands exactly on t + h for any
+h &gt; 0.</p>
+"#,
+        model = table.kind.fmu_name(),
+        name = esc(&f.name),
+        desc = esc(&f.description),
+        count = config.vehicle_count(),
+        formation = esc(&formation_text(config)),
+        locos = if locos.is_empty() { "none".into() } else { locos.join(", ") },
+        version = env!("CARGO_PKG_VERSION"),
+        guid = esc(guid),
+        nvars = table.variables.len(),
+    )
+    .unwrap();
+    h.push_str("<h2>Variables</h2>\n<p>Names follow FMI's structured naming convention; indices are 1-based. Display units: Pa→kPa.</p>\n");
+    let by = |c: Causality| -> Vec<&Variable> {
+        table
+            .variables
+            .iter()
+            .filter(|v| v.causality == c)
+            .collect()
+    };
+    variables_table(
+        &mut h,
+        "Parameters (set before fmi2ExitInitializationMode)",
+        &by(Causality::Parameter),
+    );
+    variables_table(
+        &mut h,
+        "Inputs (a handle acts when its value changes)",
+        &by(Causality::Input),
+    );
+    variables_table(&mut h, "Outputs", &by(Causality::Output));
+    let brake_estimates: Vec<Estimate> = estimates
+        .iter()
+        .filter(|e| e.file.contains("brake"))
+        .cloned()
+        .collect();
+    if !brake_estimates.is_empty() {
+        h.push_str(&estimates_section(&brake_estimates));
+    }
+    h.push_str("</body>\n</html>\n");
     h
 }
 

@@ -31,21 +31,28 @@ use std::process::{Command, ExitCode};
 use std::sync::Arc;
 
 use heavy_haul_train::config::{self, TrainConfig, FMU_FORMATION_FILE};
-use heavy_haul_train::model_description::{self, MODEL_IDENTIFIER};
+use heavy_haul_train::model::{ModelKind, FMU_KIND_FILE};
+use heavy_haul_train::model_description;
 use heavy_haul_train::{Model, VariableTable};
 
-const USAGE: &str = "usage: fmu-build [--formation FILE] [--out PATH] [--no-cargo-build]
+const USAGE: &str =
+    "usage: fmu-build [--formation FILE] [--out PATH] [--brake-out PATH] [--no-cargo-build]
        fmu-build --write-golden | --check-golden
 
   --formation FILE   formation file (default resources/formations/combined_2x10kt.toml)
-  --out PATH         the FMU to write (default target/fmu/HeavyHaulTrain.fmu)
+  --out PATH         the train FMU to write (default target/fmu/HeavyHaulTrain.fmu)
+  --brake-out PATH   the brake-system FMU to write, the train's air brake alone (default: beside
+                     the train FMU, HeavyHaulBrake.fmu, or <stem>_brake.fmu for another --out;
+                     not built for a formation without an air brake)
   --no-cargo-build   package the existing target/release/libheavy_haul_train.so as it is
-  --write-golden     write modelDescription/modelDescription.xml for the default formation
-  --check-golden     compare modelDescription/modelDescription.xml with the generator's output";
+  --write-golden     write the modelDescription.xml of both FMUs of the default formation to
+                     modelDescription/ (modelDescription.xml, HeavyHaulBrake.xml)
+  --check-golden     compare those files with the generator's output";
 
 struct Args {
     formation: PathBuf,
     out: PathBuf,
+    brake_out: Option<PathBuf>,
     cargo_build: bool,
     golden: Option<Golden>,
 }
@@ -71,6 +78,7 @@ fn parse_args() -> Result<Args, String> {
             .join("formations")
             .join(config::DEFAULT_FORMATION_FILE),
         out: target_dir(&root).join("fmu").join("HeavyHaulTrain.fmu"),
+        brake_out: None,
         cargo_build: true,
         golden: None,
     };
@@ -81,6 +89,9 @@ fn parse_args() -> Result<Args, String> {
                 args.formation = PathBuf::from(it.next().ok_or("--formation needs a file")?)
             }
             "--out" => args.out = PathBuf::from(it.next().ok_or("--out needs a path")?),
+            "--brake-out" => {
+                args.brake_out = Some(PathBuf::from(it.next().ok_or("--brake-out needs a path")?))
+            }
             "--no-cargo-build" => args.cargo_build = false,
             "--write-golden" => args.golden = Some(Golden::Write),
             "--check-golden" => args.golden = Some(Golden::Check),
@@ -105,27 +116,44 @@ fn target_dir(root: &Path) -> PathBuf {
     }
 }
 
-/// The golden modelDescription.xml of the default formation.
-pub fn golden_path() -> PathBuf {
-    repo_root()
-        .join("modelDescription")
-        .join("modelDescription.xml")
+/// The golden modelDescription.xml of the default formation's FMU of `kind`.
+pub fn golden_path(kind: ModelKind) -> PathBuf {
+    let dir = repo_root().join("modelDescription");
+    match kind {
+        ModelKind::Train => dir.join("modelDescription.xml"),
+        ModelKind::BrakeSystem => dir.join(format!("{}.xml", kind.fmu_name())),
+    }
 }
 
-/// The train of a formation loaded from a resource directory, its default model and table.
-fn load(dir: &Path, formation: &Path) -> Result<(Arc<TrainConfig>, Model, VariableTable), String> {
+/// The train of a formation loaded from a resource directory, and the default model and table
+/// of its FMU of `kind`.
+fn load(
+    dir: &Path,
+    formation: &Path,
+    kind: ModelKind,
+) -> Result<(Arc<TrainConfig>, Model, VariableTable), String> {
     let config = Arc::new(TrainConfig::load(dir, formation).map_err(|e| e.message)?);
-    let model = Model::new(config.clone());
+    let model = match kind {
+        ModelKind::Train => Model::new(config.clone()),
+        ModelKind::BrakeSystem => Model::brake_system(config.clone())?,
+    };
     let table = VariableTable::for_model(&model);
     Ok((config, model, table))
 }
 
 fn golden(mode: Golden) -> Result<(), String> {
+    for kind in [ModelKind::Train, ModelKind::BrakeSystem] {
+        golden_of(mode, kind)?;
+    }
+    Ok(())
+}
+
+fn golden_of(mode: Golden, kind: ModelKind) -> Result<(), String> {
     let dir = config::default_resource_dir();
     let formation = dir.join("formations").join(config::DEFAULT_FORMATION_FILE);
-    let (config, _, table) = load(&dir, &formation)?;
+    let (config, _, table) = load(&dir, &formation, kind)?;
     let xml = model_description::model_description(&table, &config);
-    let path = golden_path();
+    let path = golden_path(kind);
     match mode {
         Golden::Write => {
             fs::create_dir_all(path.parent().unwrap()).map_err(|e| e.to_string())?;
@@ -296,16 +324,96 @@ fn build(args: &Args) -> Result<(), String> {
     let library = target.join("release").join("libheavy_haul_train.so");
     let library_bytes =
         fs::read(&library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
+    let has_air = package(
+        &root,
+        &formation,
+        &args.out,
+        ModelKind::Train,
+        &library_bytes,
+    )?;
+    if has_air {
+        let brake_out = args
+            .brake_out
+            .clone()
+            .unwrap_or_else(|| brake_path_beside(&args.out));
+        package(
+            &root,
+            &formation,
+            &brake_out,
+            ModelKind::BrakeSystem,
+            &library_bytes,
+        )?;
+    } else if let Some(p) = &args.brake_out {
+        return Err(format!(
+            "--brake-out {}: formation {} has no air brake (resources brake/air_brake.toml)",
+            p.display(),
+            formation.display()
+        ));
+    }
+    Ok(())
+}
 
+/// Where the brake-system FMU goes when `--brake-out` is not given: beside the train FMU.
+fn brake_path_beside(train: &Path) -> PathBuf {
+    let name = ModelKind::BrakeSystem.fmu_name();
+    let file = match train.file_stem().and_then(|s| s.to_str()) {
+        Some(s) if s == ModelKind::Train.fmu_name() => format!("{name}.fmu"),
+        Some(s) => format!("{s}_brake.fmu"),
+        None => format!("{name}.fmu"),
+    };
+    train.with_file_name(file)
+}
+
+/// Writes the FMU of `kind` for `formation` to `out` (both kinds carry the same library, which
+/// reads its kind from the resources); returns whether the formation has an air brake.
+fn package(
+    root: &Path,
+    formation: &Path,
+    out: &Path,
+    kind: ModelKind,
+    library_bytes: &[u8],
+) -> Result<bool, String> {
+    let target = target_dir(root);
     let staging = target.join("fmu").join("staging-resources");
-    stage_resources(&root, &formation, &staging)?;
+    stage_resources(root, formation, &staging)?;
+    if kind != ModelKind::Train {
+        fs::write(
+            staging.join(FMU_KIND_FILE),
+            format!(
+                "# Which model this FMU's library runs (written by fmu-build).\nmodel = \"{}\"\n",
+                kind.fmu_name()
+            ),
+        )
+        .map_err(|e| e.to_string())?;
+    }
     // Load from the staged resources, exactly as fmi2Instantiate will.
-    let (config, _, table) = load(&staging, &staging.join(FMU_FORMATION_FILE))?;
+    let config = Arc::new(
+        TrainConfig::load(&staging, &staging.join(FMU_FORMATION_FILE)).map_err(|e| e.message)?,
+    );
+    if kind == ModelKind::BrakeSystem && config.air_brake.is_none() {
+        fs::remove_dir_all(&staging).map_err(|e| e.to_string())?;
+        return Ok(false);
+    }
+    let staged_kind = ModelKind::of_resources(&staging)?;
+    assert_eq!(
+        staged_kind, kind,
+        "the staged resources say which FMU this is"
+    );
+    let (config, _, table) = load(&staging, &staging.join(FMU_FORMATION_FILE), kind)?;
     let xml = model_description::model_description(&table, &config);
     let guid = model_description::guid(&table, &config);
-    let reference = reference_for(&root, &config.formation.name)?;
     let estimates = doc::estimates(&staging)?;
-    let html = doc::index_html(&table, &config, &guid, reference.as_ref(), &estimates);
+    let (html, reference) = match kind {
+        ModelKind::Train => {
+            let reference = reference_for(root, &config.formation.name)?;
+            let html = doc::index_html(&table, &config, &guid, reference.as_ref(), &estimates);
+            (html, reference)
+        }
+        ModelKind::BrakeSystem => (
+            doc::brake_index_html(&table, &config, &guid, &estimates),
+            None,
+        ),
+    };
 
     let mut entries = vec![
         Entry {
@@ -314,8 +422,8 @@ fn build(args: &Args) -> Result<(), String> {
             executable: false,
         },
         Entry {
-            name: format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
-            bytes: library_bytes,
+            name: format!("binaries/linux64/{}.so", kind.fmu_name()),
+            bytes: library_bytes.to_vec(),
             executable: true,
         },
     ];
@@ -327,24 +435,25 @@ fn build(args: &Args) -> Result<(), String> {
         });
     }
     if reference.is_some() {
-        entries.extend(reference_entries(&root)?);
+        entries.extend(reference_entries(root)?);
     }
     entries.push(Entry {
         name: "documentation/index.html".into(),
         bytes: html.into_bytes(),
         executable: false,
     });
-    write_zip(&args.out, &entries)?;
+    write_zip(out, &entries)?;
     fs::remove_dir_all(&staging).map_err(|e| e.to_string())?;
     println!(
-        "wrote {}: formation '{}' ({} vehicles), {} variables, guid {}",
-        args.out.display(),
+        "wrote {}: {} of formation '{}' ({} vehicles), {} variables, guid {}",
+        out.display(),
+        kind.fmu_name(),
         config.formation.name,
         config.vehicle_count(),
         table.variables.len(),
         guid
     );
-    Ok(())
+    Ok(config.air_brake.is_some())
 }
 
 fn main() -> ExitCode {

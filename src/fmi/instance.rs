@@ -12,7 +12,7 @@
 use std::sync::Arc;
 
 use crate::config::{TrainConfig, FMU_FORMATION_FILE};
-use crate::model::{Model, StepError};
+use crate::model::{Model, ModelKind, StepError};
 use crate::model_description;
 use crate::variables::{Causality, VarType, Variable, VariableTable};
 
@@ -141,7 +141,14 @@ impl Instance {
                 ))
             }
         };
-        let model = Model::new(config.clone());
+        let model = match ModelKind::of_resources(&dir) {
+            Ok(ModelKind::Train) => Model::new(config.clone()),
+            Ok(ModelKind::BrakeSystem) => match Model::brake_system(config.clone()) {
+                Ok(m) => m,
+                Err(e) => return fail(e),
+            },
+            Err(e) => return fail(e),
+        };
         let table = VariableTable::for_model(&model);
         let expected = model_description::guid(&table, &config);
         if guid != expected {
@@ -162,7 +169,8 @@ impl Instance {
         };
         inst.event(|| {
             format!(
-                "fmi2Instantiate: {} with {} vehicles, {} variables, resources '{}'",
+                "fmi2Instantiate: {} of {} with {} vehicles, {} variables, resources '{}'",
+                inst.table.kind.fmu_name(),
                 inst.model.config().formation.name,
                 inst.model.config().vehicle_count(),
                 inst.table.variables.len(),

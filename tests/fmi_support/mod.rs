@@ -12,6 +12,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 
 use heavy_haul_train::config::{self, TrainConfig, FMU_FORMATION_FILE};
 use heavy_haul_train::fmi::*;
+use heavy_haul_train::model::{ModelKind, FMU_KIND_FILE};
 use heavy_haul_train::model_description;
 use heavy_haul_train::variables::{Causality, VarType, VariableTable};
 use heavy_haul_train::Model;
@@ -270,7 +271,10 @@ impl Formation {
     /// The formation of the resources directory `dir` (which holds formation.toml).
     pub fn at(dir: PathBuf) -> Formation {
         let config = Arc::new(TrainConfig::load(&dir, &dir.join(FMU_FORMATION_FILE)).unwrap());
-        let model = Model::new(config.clone());
+        let model = match ModelKind::of_resources(&dir).unwrap() {
+            ModelKind::Train => Model::new(config.clone()),
+            ModelKind::BrakeSystem => Model::brake_system(config.clone()).unwrap(),
+        };
         let table = VariableTable::for_model(&model);
         let guid = model_description::guid(&table, &config);
         Formation {
@@ -322,6 +326,13 @@ impl Formation {
 /// The default formation (212 vehicles) in a resources directory under `root`.
 pub fn default_formation(root: &Path) -> Formation {
     Formation::make(root, &formation_file(config::DEFAULT_FORMATION_FILE))
+}
+
+/// The brake-system FMU (HeavyHaulBrake) of the default formation, its resources under `root`.
+pub fn default_brake_system(root: &Path) -> Formation {
+    let dir = make_resources(root, &formation_file(config::DEFAULT_FORMATION_FILE));
+    std::fs::write(dir.join(FMU_KIND_FILE), "model = \"HeavyHaulBrake\"\n").unwrap();
+    Formation::at(dir)
 }
 
 // ---------------------------------------------------------------------------------------------
