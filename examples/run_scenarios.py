@@ -68,6 +68,7 @@ from emergency_braking import Scenario as LineCondition  # noqa: E402
 from hht_fmu import TrainFMU, vehicle_names  # noqa: E402
 from scenario_file import (  # noqa: E402
     ROOT,
+    AirBrake,
     Scenario,
     ScenarioError,
     ScenarioSet,
@@ -200,6 +201,39 @@ class _ProbeBlock:
         return self.values
 
 
+class _OutputBlock:
+    """Real FMU variables by name, read as one block of values (keys: the FMI names)."""
+
+    def __init__(self, inst, names: list[str]):
+        self.keys = list(names)
+        self.block = inst.real_block(self.keys)
+        self.values = self.block.values
+
+    def read(self) -> np.ndarray:
+        return self.block.read()
+
+
+class _Blocks:
+    """Several extra blocks read one after the other as one (keys and values concatenated)."""
+
+    def __init__(self, blocks: list):
+        self.blocks = blocks
+        self.keys = [k for b in blocks for k in b.keys]
+        self.values = np.zeros(len(self.keys))
+
+    def read(self) -> np.ndarray:
+        self.values[:] = np.concatenate([b.read() for b in self.blocks])
+        return self.values
+
+
+def air_watched_vehicles(formation: Formation) -> list[int]:
+    """Vehicles whose air-brake BC pressure a scenario with brake.input = "air" records: the
+    first wagon, a quarter, the middle, every locomotive's next wagon and the last vehicle."""
+    n = formation.n_vehicles
+    after_locos = [i + 2 for i in formation.locomotive_indices if i + 2 <= n]
+    return sorted({2 if n > 1 else 1, max(1, n // 4), max(1, n // 2), *after_locos, n})
+
+
 def check_parameters(fmu: TrainFMU, scenario: Scenario, parameters: dict) -> None:
     """Every parameter exists, is a parameter and lies in the FMU's range; errors name the
     scenario field it came from."""
@@ -253,8 +287,13 @@ def synthetic_curves(formation: Formation, brake) -> SyntheticBrakeCurves:
 
 
 def brake_setup(fmu: TrainFMU, scenario: Scenario):
-    """Brake parameters, the pressure input names and a function t -> pressures."""
+    """Brake parameters, the pressure input names and a function t -> pressures.
+
+    For the built-in air brake there are no pressure inputs (the FMU computes them); its
+    handle and EOT inputs are set at initialization (:func:`air_brake_inputs`)."""
     brake = scenario.brake
+    if isinstance(brake, AirBrake):
+        return {"brake.source": 3}, [], lambda t: ()
     if isinstance(brake, StationCurves):
         n_stations = sum(
             1 for name in fmu.variables if name.startswith("brake.station[")
@@ -309,16 +348,57 @@ class Progress:
         print(f"{prefix}  {self.label}: {text}" + " " * 20, flush=True)
 
 
-def run_scenario(fmu: TrainFMU, scenario: Scenario, progress=None) -> RunResult:
-    """Run a scenario to standstill (or its stop time) and collect everything."""
+def air_brake_inputs(fmu: TrainFMU, scenario: Scenario) -> dict:
+    """The air brake's inputs at t = 0 (the lead's handle, the service reduction, the EOT
+    vent), each checked against the FMU's range; errors name the scenario field."""
+    if not isinstance(scenario.brake, AirBrake):
+        return {}
+    inputs = scenario.brake.inputs()
+    fields = {"loco[1].brake_handle": "brake.handle",
+              "loco[1].service_reduction": "brake.service_reduction_kPa",
+              "brake.eot_vent": "brake.eot_vent"}
+    for name, value in inputs.items():
+        var = fmu.variables.get(name)
+        if var is None or var.causality != "input":
+            raise ScenarioError(scenario.path, fields[name],
+                                f"this FMU has no air-brake input {name!r}", value)
+        if var.type == "Real":
+            lo, hi = float(var.min), float(var.max)
+            if not lo <= value <= hi:
+                raise ScenarioError(
+                    scenario.path, fields[name],
+                    f"gives {name} = {value:g} {var.unit or ''}, outside the FMU's range "
+                    f"[{lo:g}, {hi:g}]", scenario_value(scenario, fields[name], value),
+                )
+    return inputs
+
+
+def run_scenario(
+    fmu: TrainFMU, scenario: Scenario, progress=None, record: tuple[str, ...] = ()
+) -> RunResult:
+    """Run a scenario to standstill (or its stop time) and collect everything.
+
+    ``record`` names further Real FMU variables recorded after every step (in the result's
+    ``focus_keys``/``focus_values``, after the focus probe's); with the air brake the BC
+    pressures of :func:`air_watched_vehicles` are recorded too."""
     brake_parameters, input_names, pressures_at = brake_setup(fmu, scenario)
     parameters = {"profile.source": 2, **brake_parameters, **scenario.parameters}
     check_parameters(fmu, scenario, parameters)
+    inputs = dict(zip(input_names, pressures_at(0.0)))
+    inputs.update(air_brake_inputs(fmu, scenario))
+    outputs = list(record)
+    if scenario.uses_air_brake:
+        outputs += [f"vehicle[{i}].air.bc" for i in air_watched_vehicles(fmu.formation)]
+    outputs = list(dict.fromkeys(outputs))
+    for name in outputs:
+        var = fmu.variables.get(name)
+        if var is None or var.type != "Real":
+            raise ScenarioError(scenario.path, None, f"no Real FMU variable {name!r} to record")
     started = time.perf_counter()
     with fmu.instance(f"scenario_{scenario.name}") as inst:
         inst.initialize(
             parameters=parameters,
-            inputs=dict(zip(input_names, pressures_at(0.0))),
+            inputs=inputs,
             stop_time=scenario.stop_time,
         )
         v0 = float(inst.get_one("v0"))
@@ -333,15 +413,21 @@ def run_scenario(fmu: TrainFMU, scenario: Scenario, progress=None) -> RunResult:
         x_names = vehicle_names(fmu.n_vehicles, "x")
         positions_start = inst.real_block(x_names).read().copy()
         pressure_block = inst.real_block(input_names)
-        extra, layout, live = None, [], []
+        blocks, layout, live = [], [], []
         if scenario.focus:
             from focused_vehicles import FocusProbe
 
             probe = FocusProbe(fmu, inst)
-            extra, layout, live = _ProbeBlock(probe), probe.focus, probe.couplers
+            blocks, layout, live = [_ProbeBlock(probe)], probe.focus, probe.couplers
+        if outputs:
+            blocks.append(_OutputBlock(inst, outputs))
+        extra = blocks[0] if len(blocks) == 1 else _Blocks(blocks) if blocks else None
+        set_inputs = (lambda t: pressure_block.write(pressures_at(t))) if input_names else (
+            lambda t: None
+        )
         rec = record_until_stopped(
             inst,
-            lambda t: pressure_block.write(pressures_at(t)),
+            set_inputs,
             fmu.n_couplers,
             scenario.step,
             scenario.stop_time,
@@ -669,7 +755,12 @@ def plot_brake_inputs(path: Path, result: RunResult, formation: Formation) -> No
     plt = _pyplot()
     brake = result.spec.brake
     fig, ax = plt.subplots(figsize=(9, 5))
-    if isinstance(brake, StationCurves):
+    if isinstance(brake, AirBrake):
+        for i in air_watched_vehicles(formation):
+            ax.plot(result.time, result.focus_series(f"vehicle[{i}].air.bc") / 1e3,
+                    label=f"vehicle {i}")
+        ax.set_xlim(0.0, min(result.time[-1], 40.0))
+    elif isinstance(brake, StationCurves):
         times = np.linspace(0.0, max(brake.time[-1], 1.0), 600)
         values = np.array([brake.at(t) for t in times])
         for k, v in enumerate(brake.vehicles):
@@ -684,7 +775,8 @@ def plot_brake_inputs(path: Path, result: RunResult, formation: Formation) -> No
             ax.plot(times, curves.at(times)[:, i - 1] / 1e3, label=f"vehicle {i}")
     ax.set_xlabel("time [s]")
     ax.set_ylabel("brake cylinder pressure [kPa]")
-    ax.set_title(f"Brake cylinder pressure inputs\n{result.label}", fontsize=10)
+    what = "computed by the FMU's air brake" if isinstance(brake, AirBrake) else "inputs"
+    ax.set_title(f"Brake cylinder pressure {what}\n{result.label}", fontsize=10)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()

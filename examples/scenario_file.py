@@ -2,7 +2,8 @@
 
 A **scenario file** (TOML, see ``scenarios/README.md``) describes one run of the FMU: which
 formation, the built-in line condition, the brake input (the synthetic curves of MODEL.md §10
-with their parameters, or measured curves at the brake stations from a CSV), the initial speed,
+with their parameters, measured curves at the brake stations from a CSV, or the FMU's built-in
+air brake of BRAKE.md with its handle, radio and EOT settings), the initial speed,
 coupler and wheel–rail parameters, the 3D focus, the run length and what to write. Values carry
 their unit in the key (``grade_before_permille``, ``initial_speed_kmh``, ``slack_mm``) because a
 brake engineer reads ‰, km/h and mm; :class:`Scenario` holds them converted to the FMU's SI.
@@ -75,7 +76,24 @@ def _grade(x):
 
 
 def _brake_input(x):
-    return None if x in ("synthetic", "stations") else "must be 'synthetic' or 'stations'"
+    return None if x in BRAKE_INPUTS else "must be 'synthetic', 'stations' or 'air'"
+
+
+def _handle(x):
+    return None if x in AIR_HANDLES else f"must be one of {', '.join(map(repr, AIR_HANDLES))}"
+
+
+BRAKE_INPUTS = ("synthetic", "stations", "air")
+#: The lead locomotive's handle positions a scenario can start from -> loco[1].brake_handle.
+AIR_HANDLES = {"emergency": 4, "service": 3}
+#: [brake] fields of each input kind ("radio_delay_s" is the synthetic curves' and the air
+#: brake's: the delay of the remote locomotives in both).
+SYNTHETIC_FIELDS = {"wave_speed_m_s", "radio_delay_s", "jump_fraction", "jump_time_s",
+                    "rise_time_s", "p_max_wagon_kPa", "p_max_loco_kPa"}
+STATION_FIELDS = {"csv"}
+AIR_FIELDS = {"handle", "service_reduction_kPa", "radio_delay_s", "radio_lost", "eot_vent",
+              "eot_delay_s", "regulated_pressure_kPa", "switch_pressure_kPa",
+              "switch_scatter_kPa", "scatter_seed"}
 
 
 SCHEMA: dict[str, dict[str, tuple[str, Any]]] = {
@@ -100,6 +118,15 @@ SCHEMA: dict[str, dict[str, tuple[str, Any]]] = {
         "p_max_wagon_kPa": ("number", _positive),
         "p_max_loco_kPa": ("number", _positive),
         "csv": ("string", None),
+        "handle": ("string", _handle),
+        "service_reduction_kPa": ("number", _positive),
+        "radio_lost": ("bool", None),
+        "eot_vent": ("bool", None),
+        "eot_delay_s": ("number", _non_negative),
+        "regulated_pressure_kPa": ("number", _positive),
+        "switch_pressure_kPa": ("number", _positive),
+        "switch_scatter_kPa": ("number", _non_negative),
+        "scatter_seed": ("integer", _non_negative),
         "shoe_friction_scale": ("number", _non_negative),
     },
     "train": {
@@ -151,6 +178,17 @@ FIELD_TO_PARAMETER = {
     "run.solver_step_s": ("solver.step_size", 1.0),
 }
 
+#: With brake.input = "air": scenario field -> (FMU parameter of the air brake, factor to SI).
+AIR_FIELD_TO_PARAMETER = {
+    "brake.radio_delay_s": ("air.radio_delay", 1.0),
+    "brake.radio_lost": ("air.radio_lost", None),
+    "brake.eot_delay_s": ("air.eot_delay", 1.0),
+    "brake.regulated_pressure_kPa": ("air.regulated_pressure", KPA),
+    "brake.switch_pressure_kPa": ("air.switch_pressure", KPA),
+    "brake.switch_scatter_kPa": ("air.switch_scatter", KPA),
+    "brake.scatter_seed": ("air.scatter_seed", None),
+}
+
 
 #: Scenario fields that the FMU has no parameter for but reads from a resource file when it is
 #: instantiated: field -> (table, key) in the formation's 3D coupler file
@@ -167,6 +205,9 @@ def _check_value(path: Path, name: str, kind: str, check, value):
             raise ScenarioError(path, name, "must be a number", value)
         if not math.isfinite(value):
             raise ScenarioError(path, name, "must be finite", value)
+    elif kind == "integer":
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ScenarioError(path, name, "must be an integer", value)
     elif kind == "bool":
         if not isinstance(value, bool):
             raise ScenarioError(path, name, "must be true or false", value)
@@ -213,19 +254,29 @@ def validate(path: Path, data: dict) -> None:
             known = ", ".join([*SCHEMA[""], *(k for k in SCHEMA if k), RAW_PARAMETERS])
             raise ScenarioError(path, key, f"unknown field (known at the top level: {known})")
     brake = data.get("brake", {})
-    if brake.get("input", "synthetic") == "stations":
-        if "csv" not in brake:
-            raise ScenarioError(path, "brake.csv", "is required when brake.input = 'stations'")
-        synthetic_only = [k for k in brake if k.endswith(("_s", "_kPa", "_fraction"))]
-        if synthetic_only:
-            raise ScenarioError(
-                path,
-                f"brake.{synthetic_only[0]}",
-                "belongs to the synthetic curves, not to brake.input = 'stations'",
-            )
-    elif "csv" in brake:
+    kind = brake.get("input", "synthetic")
+    own = {"synthetic": SYNTHETIC_FIELDS, "stations": STATION_FIELDS, "air": AIR_FIELDS}[kind]
+    owners = (("synthetic", "the synthetic curves", SYNTHETIC_FIELDS),
+              ("stations", "the station curves", STATION_FIELDS),
+              ("air", "the air brake", AIR_FIELDS))
+    for key in brake:
+        if key in ("input", "shoe_friction_scale") or key in own:
+            continue
+        other, what = next((k, w) for k, w, f in owners if key in f)
         raise ScenarioError(
-            path, "brake.csv", "needs brake.input = 'stations'", brake["csv"]
+            path, f"brake.{key}", f"belongs to {what} (brake.input = '{other}'), not to "
+            f"brake.input = '{kind}'", brake[key],
+        )
+    if kind == "stations" and "csv" not in brake:
+        raise ScenarioError(path, "brake.csv", "is required when brake.input = 'stations'")
+    if "service_reduction_kPa" in brake and brake.get("handle", "emergency") != "service":
+        raise ScenarioError(
+            path, "brake.service_reduction_kPa", "acts only with brake.handle = 'service'",
+            brake["service_reduction_kPa"],
+        )
+    if "eot_delay_s" in brake and not brake.get("eot_vent", False):
+        raise ScenarioError(
+            path, "brake.eot_delay_s", "acts only with brake.eot_vent = true", brake["eot_delay_s"]
         )
 
 
@@ -322,6 +373,39 @@ def load_station_csv(path: Path, scenario_path: Path) -> StationCurves:
     return StationCurves(path, tuple(vehicles), table[:, 0], table[:, 1:] * KPA)
 
 
+@dataclass(frozen=True)
+class AirBrake:
+    """The FMU's built-in air brake (brake.source = 3, BRAKE.md): the lead's handle from t = 0
+    and the remotes following by radio. The air brake's FMU parameters are in
+    :attr:`Scenario.parameters`; this holds the inputs set at initialization and a label."""
+
+    handle: str = "emergency"
+    service_reduction: float | None = None  # Pa; None: the FMU's start value
+    eot_vent: bool = False
+    radio_delay: float | None = None  # s, for the label; None: the FMU's default
+    radio_lost: bool = False
+
+    def inputs(self) -> dict[str, float | int | bool]:
+        """The air brake's inputs at initialization (FMI names; the handle acts at t = 0)."""
+        values: dict[str, float | int | bool] = {"loco[1].brake_handle": AIR_HANDLES[self.handle]}
+        if self.service_reduction is not None:
+            values["loco[1].service_reduction"] = self.service_reduction
+        if self.eot_vent:
+            values["brake.eot_vent"] = True
+        return values
+
+    def describe(self) -> str:
+        text = f"built-in AIR BRAKE (BRAKE.md): {self.handle}"
+        if self.service_reduction is not None:
+            text += f" with a {self.service_reduction / KPA:g} kPa reduction"
+        if self.radio_lost:
+            text += ", radio LOST"
+        else:
+            delay = "FMU default" if self.radio_delay is None else f"{self.radio_delay:g} s"
+            text += f", radio delay {delay}"
+        return text + (", EOT vent" if self.eot_vent else "")
+
+
 @dataclass
 class Scenario:
     """One run, ready for the runner (SI units)."""
@@ -333,7 +417,7 @@ class Scenario:
     formation: Path  # formation .toml
     parameters: dict[str, float | bool]  # FMU parameters (besides brake/profile sources)
     parameter_fields: dict[str, str]  # FMU parameter -> the scenario field that set it
-    brake: SyntheticBrake | StationCurves
+    brake: SyntheticBrake | StationCurves | AirBrake
     stop_time: float = 150.0
     step: float = 0.01
     couplers: tuple[int, ...] = ()
@@ -348,6 +432,10 @@ class Scenario:
     @property
     def uses_stations(self) -> bool:
         return isinstance(self.brake, StationCurves)
+
+    @property
+    def uses_air_brake(self) -> bool:
+        return isinstance(self.brake, AirBrake)
 
 
 def _resolve_formation(path: Path, value: str) -> Path:
@@ -368,7 +456,10 @@ def scenario_from_data(path: Path, data: dict, name: str) -> Scenario:
 
     parameters: dict[str, float | bool] = {}
     fields: dict[str, str] = {}
-    for dotted, (parameter, factor) in FIELD_TO_PARAMETER.items():
+    mapping = dict(FIELD_TO_PARAMETER)
+    if get("brake", "input", "synthetic") == "air":
+        mapping.update(AIR_FIELD_TO_PARAMETER)
+    for dotted, (parameter, factor) in mapping.items():
         table, key = dotted.split(".")
         if key in data.get(table, {}):
             value = data[table][key]
@@ -392,7 +483,16 @@ def scenario_from_data(path: Path, data: dict, name: str) -> Scenario:
 
     if get("brake", "input", "synthetic") == "stations":
         csv_path = (path.parent / get("brake", "csv")).resolve()
-        brake: SyntheticBrake | StationCurves = load_station_csv(csv_path, path)
+        brake: SyntheticBrake | StationCurves | AirBrake = load_station_csv(csv_path, path)
+    elif get("brake", "input") == "air":
+        reduction = get("brake", "service_reduction_kPa")
+        brake = AirBrake(
+            handle=get("brake", "handle", "emergency"),
+            service_reduction=None if reduction is None else reduction * KPA,
+            eot_vent=get("brake", "eot_vent", False),
+            radio_delay=get("brake", "radio_delay_s"),
+            radio_lost=get("brake", "radio_lost", False),
+        )
     else:
         defaults = SyntheticBrake()
         brake = SyntheticBrake(

@@ -44,7 +44,7 @@ def test_every_shipped_scenario_and_set_reads():
         ('[line]\ngrade_before_permille = "4"\n', "line.grade_before_permille", "a number"),
         ('[line]\ngrade_before_permille = 80.0\n', "line.grade_before_permille", "±50"),
         ('[brake]\nwave_speed_m_s = -250.0\n', "brake.wave_speed_m_s", "positive"),
-        ('[brake]\ninput = "measured"\n', "brake.input", "'synthetic' or 'stations'"),
+        ('[brake]\ninput = "measured"\n', "brake.input", "'synthetic', 'stations' or 'air'"),
         ('[brake]\ninput = "stations"\n', "brake.csv", "required"),
         ('[brake]\ninput = "stations"\ncsv = "x.csv"\nwave_speed_m_s = 70.0\n',
          "brake.wave_speed_m_s", "synthetic"),
@@ -58,6 +58,14 @@ def test_every_shipped_scenario_and_set_reads():
         ('[train]\ninitial_speed_kmh = 80.0\n[parameters]\nv0 = 10.0\n', "parameters.v0",
          "set already"),
         ('colour = "red"\n', "colour", "unknown field"),
+        ('[brake]\ninput = "air"\nwave_speed_m_s = 70.0\n', "brake.wave_speed_m_s",
+         "not to brake.input = 'air'"),
+        ('[brake]\nradio_lost = true\n', "brake.radio_lost", "belongs to the air brake"),
+        ('[brake]\ninput = "air"\nhandle = "full"\n', "brake.handle", "'emergency'"),
+        ('[brake]\ninput = "air"\nservice_reduction_kPa = 80.0\n',
+         "brake.service_reduction_kPa", "only with brake.handle = 'service'"),
+        ('[brake]\ninput = "air"\neot_delay_s = 1.0\n', "brake.eot_delay_s", "eot_vent"),
+        ('[brake]\ninput = "air"\nscatter_seed = 1.5\n', "brake.scatter_seed", "an integer"),
     ],
 )
 def test_bad_scenario_files_name_file_field_and_value(tmp_path, body, field, fragment):
@@ -257,3 +265,47 @@ def test_a_list_set_with_an_override_makes_renamed_copies(tmp_path):
     )
     with pytest.raises(ScenarioError, match="field 'set.suffix'"):
         load_any(path)
+
+
+def test_air_brake_fields_become_fmu_parameters_and_inputs(tmp_path):
+    path = _write(
+        tmp_path / "air.toml",
+        '[brake]\ninput = "air"\nhandle = "service"\nservice_reduction_kPa = 100.0\n'
+        'radio_delay_s = 2.0\nswitch_scatter_kPa = 20.0\nscatter_seed = 7\n',
+    )
+    scenario = load_scenario(path)
+    assert scenario.uses_air_brake
+    assert scenario.parameters == {
+        "air.radio_delay": 2.0, "air.switch_scatter": 20e3, "air.scatter_seed": 7
+    }
+    assert scenario.parameter_fields["air.radio_delay"] == "brake.radio_delay_s"
+    assert scenario.brake.inputs() == {
+        "loco[1].brake_handle": 3, "loco[1].service_reduction": 100e3
+    }
+
+
+def test_air_brake_values_outside_the_fmus_range_name_the_scenario_field(fmu, tmp_path):
+    for body, field in [
+        ('radio_delay_s = 20.0\n', "brake.radio_delay_s"),
+        ('handle = "service"\nservice_reduction_kPa = 300.0\n', "brake.service_reduction_kPa"),
+    ]:
+        path = _write(tmp_path / "air.toml", '[brake]\ninput = "air"\n' + body)
+        with pytest.raises(ScenarioError, match=f"field '{field}'.*outside the FMU's range"):
+            run_scenario(fmu, load_scenario(path))
+
+
+def test_the_radio_delay_of_the_air_brake_reaches_the_fmu(fmu, tmp_path):
+    """The middle locomotive's next wagon (108) applies after the radio delay; the lost radio
+    leaves the remote to the emergency it senses in the pipe, later still."""
+    times = {}
+    for name, extra in [("d0", "radio_delay_s = 0.0"), ("d2", "radio_delay_s = 2.0"),
+                        ("lost", "radio_lost = true")]:
+        path = _write(tmp_path / f"{name}.toml",
+                      f'[brake]\ninput = "air"\n{extra}\n[run]\nstop_time_s = 4.0\n')
+        result = run_scenario(fmu, load_scenario(path), record=("vehicle[108].air.bc",))
+        assert result.parameters["brake.source"] == 3
+        bc = result.focus_series("vehicle[108].air.bc")
+        assert bc.max() > 50e3 or name == "lost"
+        times[name] = result.time[np.argmax(bc > 20e3)] if bc.max() > 20e3 else np.inf
+    assert times["d0"] + 1.5 < times["d2"] < times["d0"] + 2.5
+    assert times["lost"] > times["d2"]
