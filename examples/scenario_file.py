@@ -711,6 +711,9 @@ def load_any(path: Path) -> list[ScenarioSet]:
             raise ScenarioError(path, None, "the folder holds no *.toml scenario or set file")
         return [s for f in files for s in load_any(f)]
     data = read_toml(path)
+    if "sweep" in data:
+        raise ScenarioError(path, "sweep", "this is a sweep file: run it with "
+                            "examples/run_sweep.py (scenarios/README.md, Sweep file)")
     if "set" in data:
         return [load_set(path, data)]
     scenario = scenario_from_data(path, data, path.stem)

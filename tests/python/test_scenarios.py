@@ -26,7 +26,8 @@ def _write(path: Path, text: str) -> Path:
 
 
 def test_every_shipped_scenario_and_set_reads():
-    files = sorted(SCENARIOS.rglob("*.toml"))
+    # Sweep files (scenarios/sweeps, run by examples/run_sweep.py) are read in test_sweeps.py.
+    files = sorted(f for f in SCENARIOS.rglob("*.toml") if f.parent.name != "sweeps")
     assert len(files) >= 15
     names = []
     for f in files:
