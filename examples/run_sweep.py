@@ -11,7 +11,8 @@ compression with the coupler, where it sat in the train and when it occurred, st
 distance, the peaks of chosen couplers, every coupler's envelope and the chosen time series
 decimated (list columns). A failing case does not stop the others. The table is rewritten
 (atomically) every few seconds and at the end, and a rerun skips the cases it holds (the same
-case id, i.e. scenario and outputs, and the same FMU guid): an interrupted sweep resumes.
+case id, i.e. scenario and outputs, run by the same FMU file: its sha256), failed ones too
+unless ``--retry-failed``: an interrupted sweep resumes.
 
 Why Parquet and not CSV: the table must hold floats exactly (a resumed or parallel sweep
 equals the serial one bit for bit, which a decimal CSV would only approximate), typed columns
@@ -36,6 +37,7 @@ Usage::
 from __future__ import annotations
 
 import argparse
+import hashlib
 import math
 import os
 import socket
@@ -47,7 +49,6 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from fmpy import read_model_description  # noqa: E402
 from run_scenarios import (  # noqa: E402
     FmuCache,
     _pyplot,
@@ -114,7 +115,7 @@ def run_case(case: Case, series: list[str], couplers: list[int]) -> dict:
     say what went wrong."""
     started = time.perf_counter()
     row = case_columns(case)
-    row.update({"status": "ok", "error": "", "fmu_guid": ""})
+    row.update({"status": "ok", "error": "", "fmu_sha256": case.fmu_digest, "fmu_guid": ""})
     try:
         fmu = train_fmu(case.fmu, case.scenario.resource_overrides)
         row["fmu_guid"] = fmu.guid
@@ -172,8 +173,8 @@ def _worker_name() -> str:
 def _error_row(case: Case, err: BaseException) -> dict:
     """The row of a case whose task itself failed (e.g. its worker died)."""
     row = case_columns(case)
-    row.update({"status": "error", "error": f"{type(err).__name__}: {err}", "fmu_guid": "",
-                "wall_s": math.nan, "worker": ""})
+    row.update({"status": "error", "error": f"{type(err).__name__}: {err}",
+                "fmu_sha256": case.fmu_digest, "fmu_guid": "", "wall_s": math.nan, "worker": ""})
     return row
 
 
@@ -212,14 +213,21 @@ def write_table(table, out: Path) -> None:
     os.replace(tmp, path)
 
 
-def done_ids(old, cases: list[Case], guids: dict[Path, str], retry_failed: bool) -> set[str]:
-    """The cases the table holds already for the same FMU (failed ones too, unless retried)."""
+def fmu_digest(path: Path) -> str:
+    """The FMU file's sha256 (16 hex digits). Not its guid: fmu-build derives the guid from the
+    variables and the formation, so a changed model with the same variables keeps it."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
+
+
+def done_ids(old, cases: list[Case], retry_failed: bool) -> set[str]:
+    """The cases the table holds already, run by the same FMU file (failed ones too, unless
+    retried)."""
     if old is None or old.empty:
         return set()
     keep = set()
-    wanted = {c.id: guids[c.fmu] for c in cases}
-    for case, guid, status in zip(old["case"], old["fmu_guid"], old["status"]):
-        if wanted.get(case) == guid and (status == "ok" or not retry_failed):
+    wanted = {c.id: c.fmu_digest for c in cases}
+    for case, digest, status in zip(old["case"], old["fmu_sha256"], old["status"]):
+        if wanted.get(case) == digest and (status == "ok" or not retry_failed):
             keep.add(case)
     return keep
 
@@ -342,13 +350,14 @@ def run_sweep(
 ):
     """Run the sweep's cases not yet in ``out/results.parquet``; returns the table."""
     out.mkdir(parents=True, exist_ok=True)
-    guids = {}
+    digests = {}
     for case in sweep.cases:
         case.fmu = cache.path_for(case.scenario.formation)
-        if case.fmu not in guids:
-            guids[case.fmu] = read_model_description(str(case.fmu)).guid
+        if case.fmu not in digests:
+            digests[case.fmu] = fmu_digest(case.fmu)
+        case.fmu_digest = digests[case.fmu]
     old = read_table(out / TABLE)
-    skip = done_ids(old, sweep.cases, guids, retry_failed)
+    skip = done_ids(old, sweep.cases, retry_failed)
     todo = [c for c in sweep.cases if c.id not in skip]
     where = "serially" if serial else (f"on {scheduler}" if scheduler else "on a LocalCluster")
     print(f"Sweep {sweep.name}: {len(sweep.cases)} cases, {len(skip)} in {out / TABLE} already,"

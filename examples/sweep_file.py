@@ -76,6 +76,7 @@ class Case:
     draw: int | None  # Monte-Carlo draw, None without draws
     scenario: Scenario
     fmu: Path | None = None  # set by the runner (the FMU of the scenario's formation)
+    fmu_digest: str = ""  # set by the runner: sha256 of that FMU file (its first 16 hex digits)
 
 
 @dataclass

@@ -229,3 +229,20 @@ def test_a_rerun_skips_the_cases_in_the_table(fmu_path, tmp_path, capsys):
     assert list(grown["brake.radio_delay_s"]) == [0.0, 1.0, 12.0]
     assert grown["wall_s"].iloc[0] == first["wall_s"].iloc[0]
     assert grown["wall_s"].iloc[2] != first["wall_s"].iloc[1]
+
+
+def test_a_rerun_with_another_fmu_file_runs_the_cases_again(fmu_path, tmp_path, capsys):
+    """Resuming keys on the FMU file's hash, not on its guid (which a model change keeps)."""
+    sweep_path = _sweep(tmp_path, '[sweep.fields]\n"brake.radio_delay_s" = [0.0]\n')
+    out = tmp_path / "out"
+    copy = tmp_path / "HeavyHaulTrain.fmu"
+    copy.write_bytes(fmu_path.read_bytes())
+    args = [str(sweep_path), "--out", str(out), "--no-build", "--serial", "--no-plots"]
+    assert run_sweep.main(args + ["--fmu", str(copy)]) == 0
+    import zipfile
+
+    with zipfile.ZipFile(copy, "a") as z:  # the same guid, another file
+        z.writestr("documentation/changed.txt", "a rebuilt FMU")
+    capsys.readouterr()
+    assert run_sweep.main(args + ["--fmu", str(copy)]) == 0
+    assert "1 cases, 0 in" in capsys.readouterr().out
