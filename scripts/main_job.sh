@@ -2,7 +2,9 @@
 # The main job: emergency braking of the 2x10^4 t train on the six line conditions of
 # MODEL.md section 5 plus the slow-wave variant, through fmpy on the built FMU, with the
 # SYNTHETIC brake curves of MODEL.md section 10, then the focused vehicles' 3D study on level
-# track with the slow brake wave. Results (CSV, PNG, summary) go to results/.
+# track with the slow brake wave, the scenario files, and the radio-delay x line-condition
+# study with the FMU's BUILT-IN AIR BRAKE on Dask (reduced form). Results (CSV, Parquet, PNG,
+# summary) go to results/.
 # Extra arguments are passed on to examples/emergency_braking.py (e.g. --scenarios level).
 set -euo pipefail
 
@@ -27,3 +29,13 @@ cargo run --release -p fmu-build
 .venv/bin/python examples/run_scenarios.py --fmu target/fmu/HeavyHaulTrain.fmu \
     --out results/scenarios scenarios/line_conditions.toml scenarios/level_slow_wave.toml \
     scenarios/unit_1x10kt.toml scenarios/empty_wagons.toml scenarios/sensitivity
+# The radio-delay x line-condition study with the built-in air brake (brake.source = 3;
+# scenarios/sweeps/air_radio_delay_quick.toml: the six line conditions x radio delays 0, 1, 3 s,
+# to standstill) and the radio fault (air_radio_lost.toml: 12 cases), each case an FMU instance
+# in a Dask LocalCluster worker (one per core): results/sweeps/<sweep>/results.parquet and the
+# study plots, about a minute in all on two cores. A rerun skips the cases the table holds
+# for the same FMU file.
+for sweep in air_radio_delay_quick air_radio_lost; do
+    .venv/bin/python examples/run_sweep.py "scenarios/sweeps/$sweep.toml" \
+        --fmu target/fmu/HeavyHaulTrain.fmu --out "results/sweeps/$sweep"
+done
