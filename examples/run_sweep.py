@@ -270,7 +270,15 @@ class SweepProgress:
 
 
 def _setup_workers(client, fmus: set[Path]) -> None:
-    """Workers import the examples' modules from this checkout and must see the FMUs."""
+    """Workers import the examples' modules from this checkout and must see the FMUs; the
+    scheduler unpickles the tasks (the cases), so it needs the modules too."""
+    try:
+        client.run_on_scheduler(exec, "import sweep_file, run_sweep")
+    except ImportError as err:
+        raise RuntimeError(
+            f"the Dask scheduler cannot import the sweep's modules ({err}): start it and the "
+            f"workers from the project's environment with PYTHONPATH={EXAMPLES}"
+        ) from err
     client.run(exec, f"import sys\nif {str(EXAMPLES)!r} not in sys.path: "
                      f"sys.path.insert(0, {str(EXAMPLES)!r})")
     for fmu in fmus:
@@ -586,7 +594,7 @@ def main(argv: list[str] | None = None) -> int:
         cache = FmuCache(args.fmu or default_fmu(), build=not args.no_build)
         table = run_sweep(sweep, cache, out, args.scheduler, args.workers, args.serial,
                           args.retry_failed, plots=not args.no_plots)
-    except ScenarioError as err:
+    except (ScenarioError, RuntimeError, FileNotFoundError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
     current = table[table["case"].isin([c.id for c in sweep.cases])]
