@@ -24,6 +24,7 @@ bare loop) / 20. The machine is shared: compare the ratios of one sitting.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import tempfile
 import time
@@ -83,6 +84,7 @@ def main() -> int:
     parser.add_argument("--fmu", type=Path, default=None)
     args = parser.parse_args()
     fmu = args.fmu or default_fmu()
+    print("load average at the start: %.2f %.2f %.2f" % os.getloadavg())
     with tempfile.TemporaryDirectory(prefix="sweep-bench-") as tmp:
         tmp = Path(tmp)
         path = tmp / "bench.toml"
@@ -117,6 +119,8 @@ def main() -> int:
     print(f"\nper-case overhead against the bare loop: serial runner "
           f"{(times['runner, serial'] - bare) / n * 1e3:.0f} ms, 1-worker cluster "
           f"{(times['runner, LocalCluster 1 worker'] - bare) / n * 1e3:.0f} ms")
+    print("load average at the end: %.2f %.2f %.2f (on 2 cores, the other users included)"
+          % os.getloadavg())
     print(f"speed-up of 2 workers over 1: "
           f"{times['runner, LocalCluster 1 worker'] / times['runner, LocalCluster 2 workers']:.2f}")
     return 0
