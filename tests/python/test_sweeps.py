@@ -229,6 +229,10 @@ def test_a_rerun_skips_the_cases_in_the_table(fmu_path, tmp_path, capsys):
     assert list(grown["brake.radio_delay_s"]) == [0.0, 1.0, 12.0]
     assert grown["wall_s"].iloc[0] == first["wall_s"].iloc[0]
     assert grown["wall_s"].iloc[2] != first["wall_s"].iloc[1]
+    # The resumed table is the table of one uninterrupted run, bit for bit.
+    fresh = tmp_path / "fresh"
+    assert run_sweep.main([args[0], "--out", str(fresh), *args[3:]]) == 1
+    _assert_same_table(grown, pd.read_parquet(fresh / run_sweep.TABLE))
 
 
 def test_a_rerun_with_another_fmu_file_runs_the_cases_again(fmu_path, tmp_path, capsys):
