@@ -177,10 +177,13 @@ def record_until_stopped(
     extra=None,
     progress=None,
     keep_going: bool = False,
+    until_stopped: bool = True,
 ) -> Recording:
     """Step an initialized instance until train.stopped or the stop time; record train speed
     and distance, every coupler force and (optionally) the values of the RealBlock ``extra``
-    after each step.
+    after each step. With ``until_stopped`` False the run goes on to the stop time through a
+    standstill (``stop_time`` of the Recording is still the first one), e.g. to release the
+    brakes of a stopped train.
 
     ``set_inputs(t)`` sets the inputs at the start of the step from t (they are held over the
     step); ``progress(t)``, if given, is called after every step with the time reached."""
@@ -198,7 +201,7 @@ def record_until_stopped(
         extra_rec[0] = extra.read()
 
     stopped_at, step_time, k, failure = None, 0.0, 0, None
-    while k < n_steps and stopped_at is None:
+    while k < n_steps and (stopped_at is None or not until_stopped):
         t = k * step  # from k * step, not a running sum, so that the grid does not drift
         set_inputs(t)
         started = time.perf_counter()
@@ -217,7 +220,7 @@ def record_until_stopped(
         times[k], train_rec[k], force_rec[k] = k * step, train.read(), forces.read()
         if extra is not None:
             extra_rec[k] = extra.read()
-        if stopped.read()[0]:
+        if stopped_at is None and stopped.read()[0]:
             stopped_at = float(times[k])
         if progress is not None:
             progress(float(times[k]))
