@@ -27,3 +27,8 @@ cargo run --release -p fmu-build
 .venv/bin/python examples/run_scenarios.py --fmu target/fmu/HeavyHaulTrain.fmu \
     --out results/scenarios scenarios/line_conditions.toml scenarios/level_slow_wave.toml \
     scenarios/unit_1x10kt.toml scenarios/empty_wagons.toml scenarios/sensitivity
+# The built-in air brake (brake.source = 3, issue 19 item 5): emergency on the six line
+# conditions, the radio delay sweep, lost radio and EOT vent on level track, service 50/100/170
+# kPa and release on -12 permille, with the synthetic curves beside it (about 30 s).
+.venv/bin/python examples/air_brake_study.py --fmu target/fmu/HeavyHaulTrain.fmu \
+    --out results/air_brake
