@@ -491,6 +491,9 @@ def summary_row(result: CaseResult, formation: Formation, threshold: float) -> d
         "compression coupler": int(tm["train.max_compression_coupler"]),
         "stopping distance [m]": result.stop_distance,
         "stopping time [s]": result.stop_time,
+        "speed at release [km/h]": None
+        if result.release_applied is None
+        else float(result.speed[np.searchsorted(result.time, result.release_applied - 1e-9)] * 3.6),
         "speed at end [km/h]": float(result.speed[-1] * 3.6),
         "lead wave speed [m/s]": None if fit is None else fit.speed,
         "fit vehicles": "" if fit is None else f"{fit.vehicles[0]}-{fit.vehicles[-1]}",
@@ -542,6 +545,7 @@ SERVICE_COLUMNS = [
     "front released after [s]",
     "rear released after [s]",
     "stopping time [s]",
+    "speed at release [km/h]",
     "speed at end [km/h]",
 ]
 
