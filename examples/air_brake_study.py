@@ -189,7 +189,7 @@ def build_cases(radio_default: float, release_at: float, service_time: float) ->
     return cases
 
 
-def radio_sweep(cases: dict[str, Case], radio_default: float) -> list[str]:
+def radio_sweep(radio_default: float) -> list[str]:
     """The names of the radio-delay sweep in delay order, the default's run included."""
     return [
         "emergency_level" if math.isclose(d, radio_default) else _delay_name(d)
@@ -204,6 +204,10 @@ def radio_sweep(cases: dict[str, Case], radio_default: float) -> list[str]:
 
 def _number(text):
     return None if text is None else float(text)
+
+
+def _range_text(lo, hi, scale: float = 1.0) -> str:
+    return "-".join("unbounded" if v is None else f"{v / scale:g}" for v in (lo, hi))
 
 
 def check_interface(fmu: TrainFMU, cases: list[Case]) -> dict:
@@ -255,13 +259,15 @@ def check_interface(fmu: TrainFMU, cases: list[Case]) -> dict:
         if r is not None and ((lo is not None and r < lo) or (hi is not None and r > hi)):
             raise StudyError(
                 f"case {case.name}: service reduction {r / 1e3:g} kPa outside the brake valve's "
-                f"loco[1].service_reduction range {lo / 1e3:g}-{hi / 1e3:g} kPa"
+                f"loco[1].service_reduction range {_range_text(lo, hi, 1e3)} kPa"
             )
     lo, hi = var_range("air.radio_delay")
     for case in cases:
         d = case.radio_delay
         if d is not None and ((lo is not None and d < lo) or (hi is not None and d > hi)):
-            raise StudyError(f"case {case.name}: radio delay {d:g} s outside {lo:g}-{hi:g} s")
+            raise StudyError(
+                f"case {case.name}: radio delay {d:g} s outside {_range_text(lo, hi)} s"
+            )
     starts = {
         "air.radio_delay": float(fmu.start_value("air.radio_delay")),
         "air.eot_delay": float(fmu.start_value("air.eot_delay")),
@@ -913,6 +919,14 @@ def parse_args(argv: list[str] | None):
 
 def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
+    try:
+        return run_study(args)
+    except StudyError as err:
+        print(f"air_brake_study: {err}", file=sys.stderr)
+        return 2
+
+
+def run_study(args: argparse.Namespace) -> int:
     wall_start = time.perf_counter()
     try:
         fmu_cm = TrainFMU(args.fmu)
@@ -992,7 +1006,7 @@ def main(argv: list[str] | None = None) -> int:
                 "Emergency braking from 80 km/h, level track, radio "
                 f"{radio_default:g} s: BP and BC along the train",
             )
-            sweep = radio_sweep(by_name, radio_default)
+            sweep = radio_sweep(radio_default)
             plot_arrivals(out / "arrival_times.png", results, formation, synthetic, sweep)
             plot_synthetic_vs_air(
                 out / "synthetic_vs_air.png",

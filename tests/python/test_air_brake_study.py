@@ -135,3 +135,16 @@ def test_bad_arguments_are_refused(args, tmp_path, capsys):
 def test_unknown_case_is_refused_naming_it(fmu_path, tmp_path, capsys):
     assert study.main(["--fmu", str(fmu_path), "--out", str(tmp_path), "--cases", "nope"]) == 2
     assert "nope" in capsys.readouterr().err
+
+
+def test_a_case_outside_the_fmu_s_ranges_is_refused_by_the_modeldescription(fmu):
+    level = study.SCENARIOS_BY_NAME["level"]
+    too_deep = study.Case("deep", "service", "service 300 kPa", level, service_reduction=300e3)
+    with pytest.raises(study.StudyError, match="loco\\[1\\].service_reduction range 50-170 kPa"):
+        study.check_interface(fmu, [too_deep])
+    too_late = study.Case("late", "radio", "radio 60 s", level, radio_delay=60.0)
+    with pytest.raises(study.StudyError, match="radio delay 60 s outside"):
+        study.check_interface(fmu, [too_late])
+    starts = study.check_interface(fmu, [])
+    assert starts["loco[1].brake_handle"] == study.EMERGENCY
+    assert starts["loco[2].brake_handle"] == study.FOLLOW
