@@ -299,6 +299,24 @@ impl TrainConfig {
     /// Loads a formation file and everything it refers to from the resource directory `dir`
     /// (which holds `vehicles/`, `draft_gears/` and `couplers.toml`).
     pub fn load(dir: &Path, formation_path: &Path) -> Result<TrainConfig, ConfigError> {
+        Self::load_with(dir, formation_path, true)
+    }
+
+    /// [`load`](Self::load) without building the focused vehicles' 3D models (their contact
+    /// tables take seconds): for a model that never runs them, the brake system alone. The
+    /// `[focus]` table is still read and checked as TOML; `focus` is `None`.
+    pub fn load_without_focus(
+        dir: &Path,
+        formation_path: &Path,
+    ) -> Result<TrainConfig, ConfigError> {
+        Self::load_with(dir, formation_path, false)
+    }
+
+    fn load_with(
+        dir: &Path,
+        formation_path: &Path,
+        build_focus: bool,
+    ) -> Result<TrainConfig, ConfigError> {
         let mut source_text = String::new();
         let ftext = read_text(formation_path)?;
         source_text.push_str(&ftext);
@@ -406,7 +424,7 @@ impl TrainConfig {
             check_non_negative(formation_path, "defaults.v0", v0)?;
         }
 
-        let focus = match &formation.focus {
+        let focus = match formation.focus.as_ref().filter(|_| build_focus) {
             Some(section) => {
                 let types: Vec<String> = vehicles
                     .iter()

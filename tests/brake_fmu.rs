@@ -242,3 +242,29 @@ fn its_state_round_trips_and_a_train_refuses_it() {
     let e = state_bytes::from_bytes(&train, &bytes).unwrap_err();
     assert!(e.message.contains("brake-system"), "{e}");
 }
+
+#[test]
+fn without_the_focused_vehicles_the_brake_system_is_the_same_fmu() {
+    // The brake FMU loads its formation without the 3D models (their contact tables take
+    // seconds and it never runs them): the same variables, start values and guid.
+    let dir = heavy_haul_train::config::default_resource_dir();
+    let formation = dir.join("formations").join("combined_2x10kt.toml");
+    let light = Arc::new(TrainConfig::load_without_focus(&dir, &formation).unwrap());
+    assert!(light.focus.is_none() && config().focus.is_some());
+    let a = VariableTable::for_model(&Model::brake_system(light.clone()).unwrap());
+    let b = VariableTable::for_model(&Model::brake_system(config()).unwrap());
+    assert_eq!(a.variables, b.variables);
+    use heavy_haul_train::model_description::guid;
+    assert_eq!(guid(&a, &light), guid(&b, &config()));
+    let (mut with, mut without) = (
+        Model::brake_system(config()).unwrap(),
+        Model::brake_system(light).unwrap(),
+    );
+    with.initialize(0.0);
+    without.initialize(0.0);
+    for k in 0..200 {
+        with.do_step(k as f64 * 0.05, 0.05).unwrap();
+        without.do_step(k as f64 * 0.05, 0.05).unwrap();
+    }
+    assert_eq!(with.data().air, without.data().air);
+}

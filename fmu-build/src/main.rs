@@ -132,7 +132,13 @@ fn load(
     formation: &Path,
     kind: ModelKind,
 ) -> Result<(Arc<TrainConfig>, Model, VariableTable), String> {
-    let config = Arc::new(TrainConfig::load(dir, formation).map_err(|e| e.message)?);
+    let config = Arc::new(
+        match kind {
+            ModelKind::Train => TrainConfig::load(dir, formation),
+            ModelKind::BrakeSystem => TrainConfig::load_without_focus(dir, formation),
+        }
+        .map_err(|e| e.message)?,
+    );
     let model = match kind {
         ModelKind::Train => Model::new(config.clone()),
         ModelKind::BrakeSystem => Model::brake_system(config.clone())?,
@@ -387,9 +393,8 @@ fn package(
         .map_err(|e| e.to_string())?;
     }
     // Load from the staged resources, exactly as fmi2Instantiate will.
-    let config = Arc::new(
-        TrainConfig::load(&staging, &staging.join(FMU_FORMATION_FILE)).map_err(|e| e.message)?,
-    );
+    let config = TrainConfig::load_without_focus(&staging, &staging.join(FMU_FORMATION_FILE))
+        .map_err(|e| e.message)?;
     if kind == ModelKind::BrakeSystem && config.air_brake.is_none() {
         fs::remove_dir_all(&staging).map_err(|e| e.to_string())?;
         return Ok(false);

@@ -132,7 +132,16 @@ impl Instance {
             Err(e) => return fail(e),
         };
         let formation = dir.join(FMU_FORMATION_FILE);
-        let config = match TrainConfig::load(&dir, &formation) {
+        let kind = match ModelKind::of_resources(&dir) {
+            Ok(k) => k,
+            Err(e) => return fail(e),
+        };
+        // The brake system never runs the focused vehicles: it skips their contact tables.
+        let loaded = match kind {
+            ModelKind::Train => TrainConfig::load(&dir, &formation),
+            ModelKind::BrakeSystem => TrainConfig::load_without_focus(&dir, &formation),
+        };
+        let config = match loaded {
             Ok(c) => Arc::new(c),
             Err(e) => {
                 return fail(format!(
@@ -141,13 +150,12 @@ impl Instance {
                 ))
             }
         };
-        let model = match ModelKind::of_resources(&dir) {
-            Ok(ModelKind::Train) => Model::new(config.clone()),
-            Ok(ModelKind::BrakeSystem) => match Model::brake_system(config.clone()) {
+        let model = match kind {
+            ModelKind::Train => Model::new(config.clone()),
+            ModelKind::BrakeSystem => match Model::brake_system(config.clone()) {
                 Ok(m) => m,
                 Err(e) => return fail(e),
             },
-            Err(e) => return fail(e),
         };
         let table = VariableTable::for_model(&model);
         let expected = model_description::guid(&table, &config);
