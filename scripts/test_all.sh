@@ -33,7 +33,7 @@ cargo test --workspace --release
 step "build the FMU"
 cargo run --release -p fmu-build
 
-step "second importer (the built FMU through dlopen, against the model run directly)"
+step "second importer (the built FMUs through dlopen, against the models run directly)"
 HHT_FMU="${HHT_FMU:-$root/target/fmu/HeavyHaulTrain.fmu}" HHT_REQUIRE_FMU=1 \
     cargo test --release --test second_importer -- --ignored
 

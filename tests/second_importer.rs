@@ -295,7 +295,12 @@ struct Instance<'a> {
 
 impl Importer {
     fn load(fmu: &Path) -> Importer {
-        let dir = fmi_support::tmp_root("second_importer").join("unzipped");
+        Importer::load_into(fmu, "second_importer")
+    }
+
+    /// Unzips `fmu` below the temporary folder `tag` (one per FMU a test loads).
+    fn load_into(fmu: &Path, tag: &str) -> Importer {
+        let dir = fmi_support::tmp_root(tag).join("unzipped");
         if dir.exists() {
             std::fs::remove_dir_all(&dir).unwrap();
         }
@@ -657,4 +662,82 @@ fn the_built_fmu_through_a_second_importer_matches_the_model_run_directly() {
     println!("second importer: {compared} output values compared bit for bit");
     // The library stays mapped; the unzipped files can go.
     let _ = std::fs::remove_dir_all(imp.resources.parent().unwrap());
+}
+
+#[test]
+#[ignore = "needs the built FMUs; scripts/test_all.sh runs it after the FMU build"]
+fn the_built_brake_fmu_through_a_second_importer_matches_the_brake_model() {
+    let Some(train_fmu) = fmu_path() else {
+        return;
+    };
+    // fmu-build writes the brake-system FMU beside the train's.
+    let fmu = train_fmu.with_file_name("HeavyHaulBrake.fmu");
+    assert!(
+        fmu.is_file(),
+        "{} is missing: `cargo run --release -p fmu-build` builds it beside {}",
+        fmu.display(),
+        train_fmu.display()
+    );
+    let imp = Importer::load_into(&fmu, "second_importer_brake");
+    let md = &imp.md;
+    assert_eq!(md.model_identifier, "HeavyHaulBrake");
+    let config = Arc::new(
+        TrainConfig::load_without_focus(&imp.resources, &imp.resources.join(FMU_FORMATION_FILE))
+            .unwrap(),
+    );
+    let mut model = Model::brake_system(config).unwrap();
+    let table = VariableTable::for_model(&model);
+    assert_eq!(md.variables.len(), table.variables.len());
+    for (x, v) in md.variables.iter().zip(&table.variables) {
+        assert_eq!(
+            (x.name.as_str(), x.value_reference, x.causality.as_str()),
+            (v.name.as_str(), v.value_reference, v.causality.name())
+        );
+    }
+    let real_out: Vec<u32> = md
+        .variables
+        .iter()
+        .filter(|v| v.causality == "output" && v.var_type == "Real")
+        .map(|v| v.value_reference)
+        .collect();
+    let fmu = imp.instantiate("second importer, brake");
+    let setup: SetupExperiment = imp.lib.get("fmi2SetupExperiment");
+    fmu.ok(unsafe { setup(fmu.c, 0, 0.0, 0.0, 0, 0.0) }, "setup");
+    fmu.call("fmi2EnterInitializationMode");
+    fmu.call("fmi2ExitInitializationMode");
+    model.initialize(0.0);
+    let lead = md.vr("loco[1].brake_handle");
+    let (mut t, h) = (0.0, 0.01);
+    // Emergency from the start, release at 10 s, then recharge.
+    for k in 0..2000 {
+        if k == 1000 {
+            fmu.set_integers(&[lead], &[1]);
+            table.set_integer(&mut model, lead, 1).unwrap();
+        }
+        fmu.ok(fmu.step(t, h), "fmi2DoStep");
+        model.do_step(t, h).unwrap();
+        t += h;
+        for (&vr, x) in real_out.iter().zip(fmu.reals(&real_out)) {
+            let want = table.get_real(&model, vr).unwrap();
+            assert_eq!(
+                x.to_bits(),
+                want.to_bits(),
+                "step {k}: {} is {x} through the FMU, {want} in the model",
+                table.variables[vr as usize].name
+            );
+        }
+    }
+    // The release recharges the brake pipe from the locomotives (the emergency vented it).
+    let bp = |i: usize| {
+        table
+            .get_real(&model, md.vr(&format!("vehicle[{i}].air.bp")))
+            .unwrap()
+    };
+    eprintln!(
+        "brake FMU, 10 s after the release: BP {:.0} / {:.0} / {:.0} kPa at vehicles 2, 106, 212",
+        bp(2) / 1e3,
+        bp(106) / 1e3,
+        bp(212) / 1e3
+    );
+    assert!(bp(2) > 100e3, "the lead end recharges: BP {} Pa", bp(2));
 }
