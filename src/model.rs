@@ -521,6 +521,32 @@ impl Model {
         Ok(m)
     }
 
+    /// The model of `kind` for `formation` from the resource directory `dir` (an FMU's
+    /// resources or the source tree's), with its configuration. The brake system loads the
+    /// formation without the focused vehicles' 3D models (their contact tables take seconds and
+    /// it never runs them). One place for fmi2Instantiate, the build tool and the tests.
+    pub fn load(
+        kind: ModelKind,
+        dir: &std::path::Path,
+        formation: &std::path::Path,
+    ) -> Result<(Arc<TrainConfig>, Model), String> {
+        let loaded = match kind {
+            ModelKind::Train => TrainConfig::load(dir, formation),
+            ModelKind::BrakeSystem => TrainConfig::load_without_focus(dir, formation),
+        };
+        let config = Arc::new(loaded.map_err(|e| {
+            format!(
+                "cannot load the train from the resources '{}': {e}",
+                dir.display()
+            )
+        })?);
+        let model = match kind {
+            ModelKind::Train => Model::new(config.clone()),
+            ModelKind::BrakeSystem => Model::brake_system(config.clone())?,
+        };
+        Ok((config, model))
+    }
+
     pub fn kind(&self) -> ModelKind {
         self.kind
     }
@@ -758,9 +784,7 @@ impl Model {
         // With the air brake, the train holds its BC pressures over coupling intervals of
         // `chunk` internal steps, and the air brake advances one interval ahead of it.
         let chunk = if air_on {
-            ((AIR_COUPLING_INTERVAL / dt) * (1.0 + 1e-9))
-                .floor()
-                .max(1.0) as u64
+            air_coupling_steps(dt)
         } else {
             u64::MAX
         };
@@ -879,16 +903,7 @@ impl Model {
         }
         self.data.time = t + h;
         if air_on {
-            let a = self
-                .air
-                .as_ref()
-                .expect("prepare_air checked the air brake");
-            let d = &mut self.data.air;
-            write_air(a, d);
-            d.applied_handle
-                .copy_from_slice(&self.data.inputs.brake_handle);
-            d.applied_reduction
-                .copy_from_slice(&self.data.inputs.service_reduction);
+            self.finish_air_step();
         }
         if let Some(f) = self.focus.as_ref().filter(|_| focus_on) {
             f.write_flat(&mut self.data.focus.state);
@@ -909,9 +924,7 @@ impl Model {
     /// `bc_step_mean` at 10 ms steps brakes exactly as with its own air brake).
     fn step_brake_system(&mut self, t: f64, h: f64, steps: u64, dt: f64) -> Result<(), StepError> {
         self.prepare_air()?;
-        let chunk = ((AIR_COUPLING_INTERVAL / dt) * (1.0 + 1e-9))
-            .floor()
-            .max(1.0) as u64;
+        let chunk = air_coupling_steps(dt);
         let a = self
             .air
             .as_mut()
@@ -922,10 +935,7 @@ impl Model {
         while k < steps {
             let n = chunk.min(steps - k);
             let interval = n as f64 * dt;
-            for (i, p) in self.air_bc_start.iter_mut().enumerate() {
-                *p = a.bc_pressure(i);
-            }
-            a.step(interval);
+            step_air_interval(a, interval, &mut self.air_bc_start);
             for (i, m) in mean.iter_mut().enumerate() {
                 let p = (0.5 * (self.air_bc_start[i] + a.bc_pressure(i))).max(0.0);
                 // A step of one interval gives that interval's mean exactly.
@@ -944,14 +954,23 @@ impl Model {
             return Err(StepError::NonFinite { quantity, time: t });
         }
         self.data.time = t + h;
-        let a = self.air.as_ref().expect("checked above");
+        self.finish_air_step();
+        Ok(())
+    }
+
+    /// After a successful step with the air brake: its state and outputs into `data.air`, and
+    /// the handle inputs it has now acted on.
+    fn finish_air_step(&mut self) {
+        let a = self
+            .air
+            .as_ref()
+            .expect("prepare_air checked the air brake");
         let d = &mut self.data.air;
         write_air(a, d);
         d.applied_handle
             .copy_from_slice(&self.data.inputs.brake_handle);
         d.applied_reduction
             .copy_from_slice(&self.data.inputs.service_reduction);
-        Ok(())
     }
 
     /// The external forces of the last internal step on each vehicle [N] (gravity, traction and
@@ -1298,6 +1317,22 @@ fn write_air(a: &AirBrake, d: &mut AirData) {
     }
 }
 
+/// Internal steps of length `dt` per air-brake coupling interval (whole steps, at least one).
+fn air_coupling_steps(dt: f64) -> u64 {
+    ((AIR_COUPLING_INTERVAL / dt) * (1.0 + 1e-9))
+        .floor()
+        .max(1.0) as u64
+}
+
+/// Advances the air brake over one coupling interval, its BC pressures at the interval's start
+/// kept in `bc_start` (allocation-free: scratch).
+fn step_air_interval(a: &mut AirBrake, interval: f64, bc_start: &mut [f64]) {
+    for (i, p) in bc_start.iter_mut().enumerate() {
+        *p = a.bc_pressure(i);
+    }
+    a.step(interval);
+}
+
 /// Advances the air brake over one coupling interval and sets each vehicle's held brake to
 /// its BC pressure's mean over the interval (allocation-free: `bc_start` is scratch).
 fn advance_air(
@@ -1308,10 +1343,7 @@ fn advance_air(
     bc_start: &mut [f64],
     brakes: &mut [HeldBrake],
 ) {
-    for (i, p) in bc_start.iter_mut().enumerate() {
-        *p = a.bc_pressure(i);
-    }
-    a.step(interval);
+    step_air_interval(a, interval, bc_start);
     for (i, b) in brakes.iter_mut().enumerate() {
         let p = 0.5 * (bc_start[i] + a.bc_pressure(i));
         *b = HeldBrake::at_pressure(&config.vehicles[i].brake, p.max(0.0), friction_scale);

@@ -97,47 +97,42 @@ fn pressures_equal_the_trains_built_in_air_brake_bit_for_bit() {
     }
 }
 
-#[test]
-fn the_train_fed_with_the_step_means_brakes_as_with_its_own_air_brake() {
+/// 62 s of emergency braking at communication step `h`, twice: the train on its built-in air
+/// brake, and a train on BC inputs fed by the brake-system model (the brake stepped first: it
+/// does not depend on the train). `check` sees both after every step (and the time).
+fn fed_and_builtin(h: f64, mut check: impl FnMut(&Model, &Model, f64)) -> (Model, Model) {
     let (mut builtin, mut brake) = pair();
     let mut fed = common::default_model();
     fed.initialize(0.0);
-    let h = 0.01;
     for _ in 0..(62.0 / h) as usize {
         let t = builtin.time();
         builtin.do_step(t, h).unwrap();
-        // The brake first (it does not depend on the train), then the train with its pressures.
         brake.do_step(t, h).unwrap();
         fed.inputs_mut()
             .bc_pressure
             .copy_from_slice(&brake.data().air.bc_step_mean);
         fed.do_step(t, h).unwrap();
+        check(&fed, &builtin, t + h);
+    }
+    (fed, builtin)
+}
+
+#[test]
+fn the_train_fed_with_the_step_means_brakes_as_with_its_own_air_brake() {
+    let (fed, builtin) = fed_and_builtin(0.01, |fed, builtin, t| {
         assert_eq!(
             fed.data().train,
             builtin.data().train,
-            "train state at t = {} s",
-            t + h
+            "train state at t = {t} s"
         );
-    }
+    });
     assert!(builtin.stopped());
     assert_eq!(fed.max_compression(), builtin.max_compression());
     assert_eq!(fed.max_tension(), builtin.max_tension());
 
     // At 50 ms steps the pair holds each step's mean where the built-in brake holds 10 ms
     // means: the peaks move by well under 0.1 %.
-    let (mut builtin, mut brake) = pair();
-    let mut fed = common::default_model();
-    fed.initialize(0.0);
-    let h = 0.05;
-    for _ in 0..(62.0 / h) as usize {
-        let t = builtin.time();
-        builtin.do_step(t, h).unwrap();
-        brake.do_step(t, h).unwrap();
-        fed.inputs_mut()
-            .bc_pressure
-            .copy_from_slice(&brake.data().air.bc_step_mean);
-        fed.do_step(t, h).unwrap();
-    }
+    let (fed, builtin) = fed_and_builtin(0.05, |_, _, _| {});
     for (what, a, b) in [
         (
             "compression",

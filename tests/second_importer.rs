@@ -23,6 +23,7 @@ use std::ptr;
 use std::sync::Arc;
 
 use heavy_haul_train::config::{TrainConfig, FMU_FORMATION_FILE};
+use heavy_haul_train::model::ModelKind;
 use heavy_haul_train::variables::VariableTable;
 use heavy_haul_train::Model;
 
@@ -501,6 +502,27 @@ fn scenarios(vehicles: usize, stations: usize) -> Vec<(&'static str, Scenario)> 
     ]
 }
 
+/// The modelDescription and this build's variable table are the same list.
+fn assert_same_variables(md: &ModelDescription, table: &VariableTable) {
+    assert_eq!(md.variables.len(), table.variables.len());
+    for (x, v) in md.variables.iter().zip(&table.variables) {
+        assert_eq!(
+            (
+                x.name.as_str(),
+                x.value_reference,
+                x.causality.as_str(),
+                x.var_type.as_str()
+            ),
+            (
+                v.name.as_str(),
+                v.value_reference,
+                v.causality.name(),
+                v.var_type.name()
+            )
+        );
+    }
+}
+
 #[test]
 #[ignore = "needs the built FMU; scripts/test_all.sh runs it after the FMU build"]
 fn the_built_fmu_through_a_second_importer_matches_the_model_run_directly() {
@@ -540,24 +562,7 @@ fn the_built_fmu_through_a_second_importer_matches_the_model_run_directly() {
         TrainConfig::load(&imp.resources, &imp.resources.join(FMU_FORMATION_FILE)).unwrap(),
     );
     let table = VariableTable::for_model(&Model::new(config.clone()));
-    // The modelDescription and this build's variable table are the same list.
-    assert_eq!(md.variables.len(), table.variables.len());
-    for (x, v) in md.variables.iter().zip(&table.variables) {
-        assert_eq!(
-            (
-                x.name.as_str(),
-                x.value_reference,
-                x.causality.as_str(),
-                x.var_type.as_str()
-            ),
-            (
-                v.name.as_str(),
-                v.value_reference,
-                v.causality.name(),
-                v.var_type.name()
-            )
-        );
-    }
+    assert_same_variables(md, &table);
     let outputs: Vec<&ScalarVariable> = md
         .variables
         .iter()
@@ -681,19 +686,14 @@ fn the_built_brake_fmu_through_a_second_importer_matches_the_brake_model() {
     let imp = Importer::load_into(&fmu, "second_importer_brake");
     let md = &imp.md;
     assert_eq!(md.model_identifier, "HeavyHaulBrake");
-    let config = Arc::new(
-        TrainConfig::load_without_focus(&imp.resources, &imp.resources.join(FMU_FORMATION_FILE))
-            .unwrap(),
-    );
-    let mut model = Model::brake_system(config).unwrap();
+    let (_, mut model) = Model::load(
+        ModelKind::BrakeSystem,
+        &imp.resources,
+        &imp.resources.join(FMU_FORMATION_FILE),
+    )
+    .unwrap();
     let table = VariableTable::for_model(&model);
-    assert_eq!(md.variables.len(), table.variables.len());
-    for (x, v) in md.variables.iter().zip(&table.variables) {
-        assert_eq!(
-            (x.name.as_str(), x.value_reference, x.causality.as_str()),
-            (v.name.as_str(), v.value_reference, v.causality.name())
-        );
-    }
+    assert_same_variables(md, &table);
     let real_out: Vec<u32> = md
         .variables
         .iter()

@@ -572,6 +572,46 @@ at 80 km/h its lateral modes have damping ratios of 0.04 and more, its linear cr
 100 km/h.</p>
 "#;
 
+/// The page's head (title, style) and the opening of its body.
+fn page_head(model: &str, formation: &str) -> String {
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>{model} — {name}</title>
+<style>
+body {{ font-family: sans-serif; max-width: 70em; margin: 1em auto; padding: 0 1em; line-height: 1.4; }}
+table {{ border-collapse: collapse; font-size: 90%; margin-bottom: 1.5em; }}
+th, td {{ border: 1px solid #bbb; padding: 0.2em 0.5em; vertical-align: top; text-align: left; }}
+th {{ background: #eee; }}
+pre {{ background: #f6f6f6; padding: 0.8em; overflow-x: auto; }}
+</style>
+</head>
+<body>
+"#,
+        name = esc(formation),
+    )
+}
+
+/// The parameters', inputs' and outputs' tables of the page.
+fn variable_sections(h: &mut String, table: &VariableTable, inputs_title: &str) {
+    let by = |c: Causality| -> Vec<&Variable> {
+        table
+            .variables
+            .iter()
+            .filter(|v| v.causality == c)
+            .collect()
+    };
+    variables_table(
+        h,
+        "Parameters (set before fmi2ExitInitializationMode)",
+        &by(Causality::Parameter),
+    );
+    variables_table(h, inputs_title, &by(Causality::Input));
+    variables_table(h, "Outputs", &by(Causality::Output));
+}
+
 pub fn index_html(
     table: &VariableTable,
     config: &TrainConfig,
@@ -594,23 +634,10 @@ pub fn index_html(
         .collect();
     let has_3d = table.variables.iter().any(|v| v.name.starts_with("focus["));
 
+    h.push_str(&page_head(table.kind.fmu_name(), &f.name));
     write!(
         h,
-        r#"<!DOCTYPE html>
-<html lang="en">
-<head>
-<meta charset="utf-8">
-<title>{model} — {name}</title>
-<style>
-body {{ font-family: sans-serif; max-width: 70em; margin: 1em auto; padding: 0 1em; line-height: 1.4; }}
-table {{ border-collapse: collapse; font-size: 90%; margin-bottom: 1.5em; }}
-th, td {{ border: 1px solid #bbb; padding: 0.2em 0.5em; vertical-align: top; text-align: left; }}
-th {{ background: #eee; }}
-pre {{ background: #f6f6f6; padding: 0.8em; overflow-x: auto; }}
-</style>
-</head>
-<body>
-<h1>{model}: heavy-haul train longitudinal dynamics (FMI 2.0 co-simulation)</h1>
+        r#"<h1>{model}: heavy-haul train longitudinal dynamics (FMI 2.0 co-simulation)</h1>
 <p>Formation <b>{name}</b>: {desc}.<br>
 {count} vehicles ({formation}), {couplers} couplers, {length} m over couplers, {mass_t} t.
 Locomotives (vehicle indices): {locos}. Brake measuring stations (vehicle indices): {stations}.<br>
@@ -624,8 +651,16 @@ FMU version {version}, guid <code>{guid}</code>, {nvars} variables.</p>
         couplers = config.coupler_count(),
         length = format_real((config.train_length() * 1000.0).round() / 1000.0),
         mass_t = format_real((mass / 1000.0).round()),
-        locos = if locos.is_empty() { "none".into() } else { locos.join(", ") },
-        stations = if stations.is_empty() { "none".into() } else { stations.join(", ") },
+        locos = if locos.is_empty() {
+            "none".into()
+        } else {
+            locos.join(", ")
+        },
+        stations = if stations.is_empty() {
+            "none".into()
+        } else {
+            stations.join(", ")
+        },
         version = env!("CARGO_PKG_VERSION"),
         guid = esc(guid),
         nvars = table.variables.len(),
@@ -674,20 +709,11 @@ values are refused with fmi2Error and a log message naming the variable.</p>
     }
 
     h.push_str("<h2>Variables</h2>\n<p>Names follow FMI's structured naming convention; indices are 1-based. A row stands for every variable of its pattern; the description is written for index i, j or k where that is unambiguous, otherwise it is the first variable's. Display units: N→kN, Pa→kPa, m/s→km/h, slope 1→‰.</p>\n");
-    let by = |c: Causality| -> Vec<&Variable> {
-        table
-            .variables
-            .iter()
-            .filter(|v| v.causality == c)
-            .collect()
-    };
-    variables_table(
+    variable_sections(
         &mut h,
-        "Parameters (set before fmi2ExitInitializationMode)",
-        &by(Causality::Parameter),
+        table,
+        "Inputs (held constant over each communication step; never set inputs keep their start values)",
     );
-    variables_table(&mut h, "Inputs (held constant over each communication step; never set inputs keep their start values)", &by(Causality::Input));
-    variables_table(&mut h, "Outputs", &by(Causality::Output));
 
     if let Some(r) = reference {
         h.push_str(&reference_section(r));
@@ -731,23 +757,10 @@ pub fn brake_index_html(
         .iter()
         .map(|&i| (i + 1).to_string())
         .collect();
+    h.push_str(&page_head(table.kind.fmu_name(), &f.name));
     write!(
         h,
-        r#"<!DOCTYPE html>
-<html lang="en">
-<head>
-<meta charset="utf-8">
-<title>{model} — {name}</title>
-<style>
-body {{ font-family: sans-serif; max-width: 70em; margin: 1em auto; padding: 0 1em; line-height: 1.4; }}
-table {{ border-collapse: collapse; font-size: 90%; margin-bottom: 1.5em; }}
-th, td {{ border: 1px solid #bbb; padding: 0.2em 0.5em; vertical-align: top; text-align: left; }}
-th {{ background: #eee; }}
-pre {{ background: #f6f6f6; padding: 0.8em; overflow-x: auto; }}
-</style>
-</head>
-<body>
-<h1>{model}: the air brake of a heavy-haul train (FMI 2.0 co-simulation)</h1>
+        r#"<h1>{model}: the air brake of a heavy-haul train (FMI 2.0 co-simulation)</h1>
 <p>Formation <b>{name}</b>: {desc}.<br>
 {count} vehicles ({formation}); locomotives (vehicle indices): {locos}.<br>
 FMU version {version}, guid <code>{guid}</code>, {nvars} variables.</p>
@@ -783,24 +796,11 @@ h &gt; 0.</p>
     )
     .unwrap();
     h.push_str("<h2>Variables</h2>\n<p>Names follow FMI's structured naming convention; indices are 1-based. Display units: Pa→kPa.</p>\n");
-    let by = |c: Causality| -> Vec<&Variable> {
-        table
-            .variables
-            .iter()
-            .filter(|v| v.causality == c)
-            .collect()
-    };
-    variables_table(
+    variable_sections(
         &mut h,
-        "Parameters (set before fmi2ExitInitializationMode)",
-        &by(Causality::Parameter),
-    );
-    variables_table(
-        &mut h,
+        table,
         "Inputs (a handle acts when its value changes)",
-        &by(Causality::Input),
     );
-    variables_table(&mut h, "Outputs", &by(Causality::Output));
     let brake_estimates: Vec<Estimate> = estimates
         .iter()
         .filter(|e| e.file.contains("brake"))

@@ -132,17 +132,7 @@ fn load(
     formation: &Path,
     kind: ModelKind,
 ) -> Result<(Arc<TrainConfig>, Model, VariableTable), String> {
-    let config = Arc::new(
-        match kind {
-            ModelKind::Train => TrainConfig::load(dir, formation),
-            ModelKind::BrakeSystem => TrainConfig::load_without_focus(dir, formation),
-        }
-        .map_err(|e| e.message)?,
-    );
-    let model = match kind {
-        ModelKind::Train => Model::new(config.clone()),
-        ModelKind::BrakeSystem => Model::brake_system(config.clone())?,
-    };
+    let (config, model) = Model::load(kind, dir, formation)?;
     let table = VariableTable::for_model(&model);
     Ok((config, model, table))
 }

@@ -9,9 +9,7 @@
 //! go on; the standard's `error` state is not entered. A panic caught at the C boundary puts
 //! the instance in the `fatal` state, from which only fmi2FreeInstance is possible.
 
-use std::sync::Arc;
-
-use crate::config::{TrainConfig, FMU_FORMATION_FILE};
+use crate::config::FMU_FORMATION_FILE;
 use crate::model::{Model, ModelKind, StepError};
 use crate::model_description;
 use crate::variables::{Causality, VarType, Variable, VariableTable};
@@ -136,26 +134,9 @@ impl Instance {
             Ok(k) => k,
             Err(e) => return fail(e),
         };
-        // The brake system never runs the focused vehicles: it skips their contact tables.
-        let loaded = match kind {
-            ModelKind::Train => TrainConfig::load(&dir, &formation),
-            ModelKind::BrakeSystem => TrainConfig::load_without_focus(&dir, &formation),
-        };
-        let config = match loaded {
-            Ok(c) => Arc::new(c),
-            Err(e) => {
-                return fail(format!(
-                    "cannot load the train from the resources '{}': {e}",
-                    dir.display()
-                ))
-            }
-        };
-        let model = match kind {
-            ModelKind::Train => Model::new(config.clone()),
-            ModelKind::BrakeSystem => match Model::brake_system(config.clone()) {
-                Ok(m) => m,
-                Err(e) => return fail(e),
-            },
+        let (config, model) = match Model::load(kind, &dir, &formation) {
+            Ok(loaded) => loaded,
+            Err(e) => return fail(e),
         };
         let table = VariableTable::for_model(&model);
         let expected = model_description::guid(&table, &config);

@@ -270,16 +270,8 @@ pub struct Formation {
 impl Formation {
     /// The formation of the resources directory `dir` (which holds formation.toml).
     pub fn at(dir: PathBuf) -> Formation {
-        let formation = dir.join(FMU_FORMATION_FILE);
         let kind = ModelKind::of_resources(&dir).unwrap();
-        let config = Arc::new(match kind {
-            ModelKind::Train => TrainConfig::load(&dir, &formation).unwrap(),
-            ModelKind::BrakeSystem => TrainConfig::load_without_focus(&dir, &formation).unwrap(),
-        });
-        let model = match kind {
-            ModelKind::Train => Model::new(config.clone()),
-            ModelKind::BrakeSystem => Model::brake_system(config.clone()).unwrap(),
-        };
+        let (config, model) = Model::load(kind, &dir, &dir.join(FMU_FORMATION_FILE)).unwrap();
         let table = VariableTable::for_model(&model);
         let guid = model_description::guid(&table, &config);
         Formation {
