@@ -7,9 +7,9 @@
 //! vertical profile and cross-level together, `--all` over all four (the wagon on the contact
 //! tables with the formation's gauge grid; `--seed=N`, `--start=X` in m, `--step=H` in s),
 //! `--vertical` over the vertical profile alone, `--cross-level` over the cross-level alone. With `--modes` it linearizes the wagon
-//! running centred at each speed (central differences of the accelerations: the smoothed
-//! friction acts as the viscous damping it is at small amplitude) and prints the least damped
-//! modes between 0.3 and 8 Hz with the bodies' coordinates that dominate each.
+//! running centred at each speed (central differences of the accelerations and of the friction
+//! bristles' rates: the sticking friction faces act as their presliding springs) and prints the
+//! twelve least damped modes between 0.3 and 8 Hz with the bodies' coordinates that dominate each.
 //!
 //! `cargo run --release --example wagon_stability -- [--hxd1 | --empty] [--alignment | --irregular | --all | --vertical | --cross-level | --modes | --fastest] [SPEED ...]
 //! [section.key=value ...]` (m/s, default 10 to 35; `--hxd1` studies the locomotive instead, `--empty` the empty wagon;
@@ -264,7 +264,7 @@ fn print_fastest(locomotive: bool, overrides: &[String], v: f64) {
 fn print_modes(locomotive: bool, overrides: &[String], v: f64) {
     let mut mb = running(locomotive, overrides, v);
     println!("{v:>5.1} m/s:");
-    for m in modes::modes(&mut mb, 0.3..8.0).iter().take(4) {
+    for m in modes::modes(&mut mb, 0.3..8.0).iter().take(12) {
         println!(
             "  {:.2} Hz, damping ratio {:+.3}: {}",
             m.frequency,

@@ -18,7 +18,7 @@ use crate::train::TrainState;
 
 const MAGIC: &[u8; 8] = b"HHTSTATE";
 /// Version of the byte layout; bump it whenever `ModelData` or its order changes.
-pub const STATE_FORMAT_VERSION: u32 = 6;
+pub const STATE_FORMAT_VERSION: u32 = 7;
 const HEADER_LEN: usize = 8 + 4 + 8 + 8;
 
 #[derive(Debug, Clone, PartialEq)]

@@ -39,7 +39,7 @@ fn issue_18_a_static_tilt_puts_w_sin_theta_on_the_track_and_no_spurious_approach
         q[Z] += theta * y;
         q[ROLL] += theta;
     }
-    mb.settle(guess).unwrap();
+    mb.settle(guess.q).unwrap();
     mb.update_outputs().unwrap();
     let weight = wagon.total_mass() * GRAVITY;
     let h: f64 = mb.wheel_forces().iter().map(|f| f.lateral_force()).sum();

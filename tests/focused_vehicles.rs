@@ -197,7 +197,10 @@ fn static_wheel_loads_of_the_focused_vehicles_sum_to_their_weights() {
 /// moved these peaks by 8–12 % on the rigid track, and unloaded the wagons' wheels on the
 /// elastic track.
 ///
-/// Each side is the largest value of three runs at 0.98, 1 and 1.02 times its step: the
+/// Each side is the largest value of five runs at 0.96, 0.98, 1, 1.02 and 1.04 times its step
+/// (three before the wedges, side bearings and centre plates stuck; with that the three at the
+/// half step all fell on the lower of ΣY₂ₘ's two values, 6.89–7.12 kN against 7.63–7.72 kN at
+/// the step): the
 /// locomotive buckles laterally near the end of the run, and the peaks of H it sees then are
 /// not a smooth function of the step but scatter with any perturbation, as the runs of issue 18
 /// (two-point contact on the wagons beside the locomotive) showed: with the lateral track at
@@ -244,10 +247,10 @@ fn issue_4_the_3d_step_has_converged_on_the_level_braking_run() {
         );
         p
     };
-    // The envelope of three runs about step h, two at a time on the machine's cores.
+    // The envelope of five runs about step h.
     let envelope = |h: f64| {
         let runs: Vec<Peaks> = std::thread::scope(|scope| {
-            let handles: Vec<_> = [0.98, 1.0, 1.02]
+            let handles: Vec<_> = [0.96, 0.98, 1.0, 1.02, 1.04]
                 .map(|f| f * h)
                 .into_iter()
                 .map(|h| scope.spawn(move || run(h)))

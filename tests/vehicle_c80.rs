@@ -133,27 +133,35 @@ fn running_wagon(v: f64) -> Multibody {
 /// Named after the finding it pins (issue 3): with the spring seat above the adapter pads the
 /// side frame was an inverted pendulum, and the bogie's lateral mode had a damping ratio of
 /// 0.002 at 22.5 m/s. Hanging from its pads, linearized about the centred run at 22.5 m/s
-/// (80 km/h), every mode of the wagon between 0.3 and 8 Hz has a damping ratio of at least 0.03
-/// (0.040 measured, the wheelsets' longitudinal mode; the bogies' lateral mode 0.06, the body's
-/// lower sway 0.12), and the least damped mode at 30 m/s, the bogie's lateral mode near 2 Hz
-/// (hunting: the linear critical speed is about 28 m/s), is less damped than that.
+/// (80 km/h), the bogies' lateral mode (the least damped mode between 1.2 and 3 Hz led by a
+/// bolster's or a wheelset's lateral motion) has a damping ratio of at least 0.08 (0.126
+/// measured, 1.87 Hz), and at 30 m/s it is less damped (0.035, 2.39 Hz: hunting draws near).
+///
+/// With the wedges, side bearings and centre plates sticking (issue 18, D4) the linearization
+/// sees every friction face stuck: the car body's lower sway (0.94 Hz, ζ −0.005), its bounce
+/// on the locked nests (4.41 Hz, 0.006) and the wheelsets' longitudinal mode on the undamped
+/// pads (7.6 Hz, 0.000) have no damping at small amplitude but that of the bristles and the
+/// creep. In motion those faces slip, and the wagon settles into a stick-slip cycle of
+/// hundredths of a millimetre (wagon_stability; tests/wagon_on_track.rs kicks it).
 #[test]
 fn issue_3_the_wagon_s_modes_are_damped_at_80_km_h() {
-    let least_damped = |v: f64| {
+    let bogie_lateral = |v: f64| {
         let mut mb = running_wagon(v);
-        let modes = modes::modes(&mut mb, 0.3..8.0);
-        println!("{v} m/s: {:?}", &modes[..2]);
-        modes[0].clone()
+        let modes = modes::modes(&mut mb, 1.2..3.0);
+        let mode = modes
+            .into_iter()
+            .find(|m| {
+                let (body, dof, _) = &m.shape[0];
+                *dof == "y" && (body.starts_with("bolster") || body.starts_with("wheelset"))
+            })
+            .expect("a bogie lateral mode");
+        println!("{v} m/s: {mode:?}");
+        mode
     };
-    let (at_80, at_108) = (least_damped(22.5), least_damped(30.0));
-    assert!(at_80.damping_ratio >= 0.03, "{at_80:?}");
+    let (at_80, at_108) = (bogie_lateral(22.5), bogie_lateral(30.0));
+    assert!(at_80.damping_ratio >= 0.08, "{at_80:?}");
     assert!(at_108.damping_ratio < at_80.damping_ratio, "{at_108:?}");
-    // At 30 m/s the least damped is the bogie's lateral (hunting) mode, near 2 Hz.
-    let (_, dof, _) = &at_108.shape[0];
-    assert!(
-        (1.5..3.0).contains(&at_108.frequency) && *dof == "y",
-        "{at_108:?}"
-    );
+    assert!((1.5..3.0).contains(&at_108.frequency), "{at_108:?}");
 }
 
 /// Named after the finding it pins (issue 4, the 3D step): the wagon's fastest modes are real

@@ -56,18 +56,17 @@ fn safety_indices(mb: &Multibody) -> (f64, f64) {
 /// leaves its contact tables, stays within the assessment limits Q/P ≤ 1.0 and ΔP/P̄ ≤ 0.65,
 /// and meets the issue's ΔP/P̄ < 0.6 with the gauge.
 ///
-/// Measured with the two-point contact and the gauge looked up per wheel (issue 18, D3), Q/P
-/// and ΔP/P̄ per run, without the gauge: 0.328 / 0.231, 0.097 / 0.232, 0.499 / 0.203, 0.082 /
-/// 0.241, 0.090 / 0.199; with it: 0.598 / 0.230, 0.173 / 0.233, 0.568 / 0.193, 0.088 / 0.242,
-/// 0.087 / 0.198 — the peaks of 0.5–0.6 are single flange contacts (seed 6 at 2–3 s, seed 2
-/// at 10–11 s). With one contact point per wheel the same runs gave 0.455 and 0.675 at those
-/// contacts, and with the gauge Q/P 1.08 and a fully unloaded wheel (the flange met as an
-/// impact, and the gauge grid blending tables on either side of the flange jump). Before the
+/// Measured with the wedges, side bearings and centre plates sticking (Dahl's law, issue 18
+/// D4; the nest's shear 0.55 kz), Q/P and ΔP/P̄ per run, without the gauge: 0.117 / 0.246,
+/// 0.091 / 0.248, 0.189 / 0.246, 0.102 / 0.267, 0.105 / 0.233; with it: 0.245 / 0.246,
+/// 0.095 / 0.249, 0.221 / 0.243, 0.101 / 0.265, 0.106 / 0.233 — the issue's Q/P < 0.5 and
+/// ΔP/P̄ < 0.6, asserted. With the smoothed friction (a viscous damper below 10–25 mm/s that
+/// never stuck) the same runs touched a flange at Q/P 0.5–0.6 (seed 6 at 2–3 s, seed 2 at
+/// 10–11 s); with the wedges sticking but the side bearings' caps free to shear their rubber
+/// (4e5 N/m) 0.66; with one contact point per wheel 0.455 and 0.675 at those contacts, and with
+/// the gauge Q/P 1.08 and a fully unloaded wheel (the flange met as an impact). Before the
 /// cross-level rolled the rail plane (D1), and with the pads of Zhai's table, the wagon left
 /// its contact table after 2.7 s of seed 6.
-///
-/// Q/P is held at ≤ 0.65 with the gauge, today's figure with a margin, so that a change which
-/// brings the impacts back fails; the issue's Q/P < 0.5 is still open.
 #[test]
 fn issue_18_the_loaded_wagon_runs_class_6_at_full_amplitude_with_and_without_the_gauge() {
     let dir = default_resource_dir();
@@ -132,12 +131,9 @@ fn issue_18_the_loaded_wagon_runs_class_6_at_full_amplitude_with_and_without_the
             .iter()
             .fold((0.0f64, 0.0f64), |w, r| (w.0.max(r.0), w.1.max(r.1)));
         println!("{label}, worst: Q/P {:.3}, dP/P {:.3}", worst.0, worst.1);
-        assert!(worst.0 <= 1.0, "{label}: Q/P {}", worst.0);
-        assert!(worst.1 <= 0.65, "{label}: dP/P {}", worst.1);
-        if which == Irregularities::All {
-            assert!(worst.1 < 0.6, "{label}: dP/P {}", worst.1);
-            assert!(worst.0 <= 0.65, "{label}: Q/P {}", worst.0);
-        }
+        // The issue's acceptance, inside the assessment limits (Q/P ≤ 1.0, ΔP/P̄ ≤ 0.65).
+        assert!(worst.0 < 0.5, "{label}: Q/P {}", worst.0);
+        assert!(worst.1 < 0.6, "{label}: dP/P {}", worst.1);
     }
 }
 
@@ -173,17 +169,22 @@ fn sine_response(base: &Multibody, offsets: &[f64], wavelength: f64, amplitude: 
 
 /// A sinusoidal alignment of 3 mm amplitude and 8 to 40 m wavelength at 80 km/h: the
 /// wheelsets' peak offset from the rails, per unit of amplitude. Issue 18 asks for at most 2.5;
-/// this release reaches 3.43 at 16 m (2.68 at 12 m, ≤ 1.54 elsewhere): the bogies' lateral mode
-/// (1.73 Hz, damping ratio 0.13 linearized) is excited by 15 m waves at this speed. The review
-/// that filed the issue measured 5.2 with the earlier pads and model. This test pins today's
-/// response (≤ 3.6) so that a change which makes it worse fails; the issue's 2.5 is open.
+/// this release reaches 3.45 at 14 m (3.36 at 12 m, 2.81 at 16 m, ≤ 1.67 elsewhere): the
+/// bogies' kinematic mode (LM on CHN75, tan γe = 0.117: a wheelset's wavelength of 10.3 m, a
+/// rigid bogie's 16 m) resonates with 12–16 m waves at this speed, and at 3 mm the flange
+/// (≈ 10 mm of clearance) bounds it. At 1 mm amplitude, below the flange, the peak is 4.1
+/// (14 m); it was 5.5 before the friction stuck. Neither the pads (up to Barber's), the nest
+/// shear, the wedges' stick stiffness, the side bearings' preload nor the cross-bracing (1e7
+/// to 6e7 N/m per bar) brought it below 3.0 at 14 m (docs/research/k6_parameters.md §8).
+/// This test pins today's response (≤ 3.6) so that a change which makes it worse fails; the
+/// issue's 2.5 is open.
 #[test]
 fn issue_18_the_sinusoidal_alignment_response_does_not_grow() {
     let base = wagon();
     let offsets = wheelset_offsets(&base);
     let amplitude = 3e-3;
     let mut worst = 0.0f64;
-    for wavelength in [8.0, 12.0, 16.0, 20.0, 25.0, 30.0, 40.0] {
+    for wavelength in [8.0, 12.0, 14.0, 16.0, 18.0, 20.0, 25.0, 30.0, 40.0] {
         let ratio = sine_response(&base, &offsets, wavelength, amplitude) / amplitude;
         println!("wavelength {wavelength} m: peak offset / amplitude {ratio:.2}");
         worst = worst.max(ratio);
@@ -223,12 +224,10 @@ fn kicked(mut mb: Multibody, speed: f64) -> Vec<f64> {
 
 /// No hunting up to 100 km/h, loaded or empty: every wheelset kicked 5 mm off centre at
 /// 27.8 m/s, the lateral motion decays: its half peak-to-peak in the tenth second is below a
-/// tenth of the first's (measured, loaded: 3.8 mm in the first second, 0.01 mm in the fifth;
-/// empty: 3.3 mm, below 0.01 mm in the fourth). With Zhai's pads the loaded wagon's bogie mode
-/// had a damping ratio of 0.008 at 30 m/s (linearized), 0.084 now. The smoothed wedge
-/// friction is a stiff viscous damper at small amplitude, which makes both wagons far more
-/// stable than three-piece bogies are (a 3 mm kick decays at 60 m/s): a critical speed is not
-/// to be read off this model until the wedges stick (issue 18, D4).
+/// tenth of the first's (measured, loaded: 3.8 mm in the first second, 0.04 mm in the fifth,
+/// a stick-slip cycle of 0.02–0.03 mm after; empty: 3.3 mm, below 0.01 mm in the fourth).
+/// With the friction faces sticking the kick finds the critical speeds that the smoothed
+/// friction (a stiff viscous damper at small amplitude) had hidden: see wagon_stability.
 #[test]
 fn issue_18_the_wagon_does_not_hunt_up_to_100_km_h_loaded_or_empty() {
     let loaded = kicked(wagon(), 27.8);

@@ -14,11 +14,13 @@
 //!
 //! * **Centre plate** (body on bolster, per bogie): a stiff unilateral vertical contact, a
 //!   stiff horizontal pivot, rocking stiffness k_z·R²/4 of the bowl (a uniformly loaded disc
-//!   of radius R), and a smoothed Coulomb yaw friction torque μ·N·(2/3)R, N the plate's load.
+//!   of radius R), and a Coulomb yaw friction torque μ·N·(2/3)R that sticks below its limit
+//!   (Dahl's law, as the wedges), N the plate's load.
 //! * **Side bearings** (constant-contact, two per bogie): a preloaded unilateral vertical
-//!   spring with a rigid stop after its travel, and smoothed Coulomb friction μ·N against
-//!   sliding in the horizontal plane; with the centre plate they give the bogie its yaw
-//!   resistance.
+//!   spring with a rigid stop after its travel, and Coulomb friction μ·N against sliding in
+//!   the horizontal plane, sticking below it (Dahl's law: the shear of the bearing's elastic
+//!   element in series with its cap's slip); with the centre plate they give the bogie its
+//!   yaw resistance, a stiff restraint for small yaw and a friction torque beyond it.
 //! * **Spring nests** (bolster end on side frame, per side): vertical load and damping springs
 //!   with the damping springs preloaded by their extra height, acting between the side frame's
 //!   spring seat and the bolster end's underside; at the nest's mid-height its shear stiffness in
@@ -27,11 +29,14 @@
 //!   rocking raises its load as a pendulum does. (With the load applied above the pads, as an
 //!   earlier release had it, the side frame was an inverted pendulum: the bogie's lateral mode
 //!   had a damping ratio of 0.002 at 22.5 m/s, 0.06 now.)
-//! * **Friction wedges** (per side): smoothed Coulomb friction against the relative vertical and
-//!   lateral sliding of bolster and side frame on the column face (at the nest's top), with a
-//!   normal load that follows the damping springs' force F_s: N = n_w·F_s·cot α (α the slope
-//!   face's angle to the vertical; the slope face's friction is neglected in the normal load):
-//!   the "variable friction" of the K-series wedges, growing with the load.
+//! * **Friction wedges** (two per side, one friction point each at its column face): the
+//!   column's friction against the relative lateral and vertical sliding of bolster and side
+//!   frame, sticking below its limit (Dahl's law: the faces' presliding stiffness in series with
+//!   the slider), with a normal load from the wedge's balance between its spring F_s, the
+//!   column and the slope face ([`WedgeSlope`]: N = cot(α ± φ_s)·(F_s + f), larger on loading
+//!   than on unloading): the "variable friction" of the K-series wedges, growing with the load.
+//!   The wedge's pocket resists the bolster's longitudinal push towards a column through the
+//!   wedge spring, k_w·cot²α per wedge.
 //! * **Adapter pads** (side frame on axlebox, per axlebox, at the adapter's top): the rubber
 //!   pad's stiffness in x, y, z and vertical damping, with the adapter–pedestal clearances and
 //!   their stops.
@@ -47,8 +52,8 @@
 use super::assembly::{worn_tread_contact, Assembly, ContactSetting, VehicleKind, SIDES};
 use super::contact::ContactGeometry;
 use super::multibody::{
-    Bar, Body, Coords, CouplerEnd, Element, ElementKind, Friction, FrictionTorque, Link,
-    SpringDamper, WheelsetSlot, PITCH, X, Y, YAW, Z,
+    Bar, Body, Coords, CouplerEnd, Element, ElementKind, Friction, FrictionLaw, FrictionTorque,
+    Link, SpringDamper, WedgeSlope, WheelsetSlot, PITCH, X, Y, YAW, Z,
 };
 use super::params::{CouplerParams3d, WagonK6};
 use crate::coupler::swing::DraftKey;
@@ -136,8 +141,14 @@ pub fn c80(
     let wedge = &wagon.friction_wedge;
     let pad = &wagon.adapter_pad;
     let r_cp = g.centre_plate_radius;
-    let wedge_normal_per_metre =
-        nest.wedges_per_side as f64 * nest.wedge_spring_kz / wedge.angle.to_radians().tan();
+    // Each of a side's two friction points carries half its wedges.
+    let wedges_per_point = 0.5 * nest.wedges_per_side as f64;
+    let wedge_slope = WedgeSlope::new(wedge.angle.to_radians(), wedge.friction_slope);
+    // Pushed towards a column by dx, the bolster slides its wedge down the slope by dx·cot α
+    // against the wedge spring, whose extra force k·dx·cot α presses on the column with
+    // cot α times itself: the pocket's longitudinal stiffness k·cot²α per wedge.
+    let pocket_stiffness =
+        wedges_per_point * nest.wedge_spring_kz / wedge.angle.to_radians().tan().powi(2);
     for k in 0..2 {
         let (bol, x) = (BOLSTERS[k], bogie_x[k]);
         let plate = [x, 0.0, g.centre_plate_height];
@@ -164,7 +175,11 @@ pub fn c80(
                 normal_preload: 0.0,
                 normal_gain: cp.kz,
                 mu_arm: cp.friction * 2.0 / 3.0 * r_cp,
-                smoothing_rate: cp.smoothing_rate,
+                law: FrictionLaw::Dahl {
+                    stiffness: cp.stick_stiffness,
+                    damping: cp.stick_damping,
+                    slot: 0,
+                },
             }),
         );
         for s in SIDES {
@@ -189,7 +204,12 @@ pub fn c80(
                     normal_preload: sb.preload,
                     normal_gain: sb.kz,
                     mu: sb.friction,
-                    smoothing_speed: sb.smoothing_speed,
+                    law: FrictionLaw::Dahl {
+                        stiffness: sb.stick_stiffness,
+                        damping: sb.stick_damping,
+                        slot: 0,
+                    },
+                    slope: None,
                 }),
             );
         }
@@ -250,10 +270,27 @@ pub fn c80(
                     ElementKind::Friction(Friction {
                         sliding: [false, true, true],
                         normal_axis: Z,
-                        normal_preload: 0.5 * wedge_normal_per_metre * wedge.spring_preload_excess,
-                        normal_gain: 0.5 * wedge_normal_per_metre,
+                        normal_preload: wedges_per_point
+                            * nest.wedge_spring_kz
+                            * wedge.spring_preload_excess,
+                        normal_gain: wedges_per_point * nest.wedge_spring_kz,
                         mu: wedge.friction_column,
-                        smoothing_speed: wedge.smoothing_speed,
+                        law: FrictionLaw::Dahl {
+                            stiffness: wedges_per_point * wedge.stick_stiffness,
+                            damping: wedges_per_point * wedge.stick_damping,
+                            slot: 0,
+                        },
+                        slope: Some(wedge_slope),
+                    }),
+                );
+                push(
+                    frame,
+                    face,
+                    bol,
+                    face,
+                    ElementKind::Spring(SpringDamper {
+                        k: [pocket_stiffness, 0.0, 0.0],
+                        ..Default::default()
                     }),
                 );
             }

@@ -589,12 +589,8 @@ impl FocusGroup {
             .into_iter()
             .map(|e| e.map(|(local, end, d)| (local, bodies[end.body].position[X] + d)))
             .collect();
-        let n = bodies.len();
         let mut system = Multibody::new(bodies, elements, wheelsets, couplers);
-        system.settle(MultibodyState {
-            q: guess_q,
-            v: vec![[0.0; 6]; n],
-        })?;
+        system.settle(guess_q)?;
         let initial = system.state().clone();
         Ok(FocusGroup {
             vehicles: members.to_vec(),
@@ -978,7 +974,7 @@ impl GroupTrack {
                 rails.lateral_velocity = [0.0; 2];
                 rails.gauge_widening = points[1].lateral - points[0].lateral;
             }
-            let guess = group.system.state().clone();
+            let guess = group.system.state().q.clone();
             group.system.settle(guess)?;
         }
         track.initial_bodies = group.system.state().clone();
@@ -1041,12 +1037,13 @@ pub struct WheelPeaks {
 pub const COUPLER_OUTPUTS: usize = 4;
 
 impl FocusedTrain {
-    /// Length of the flattened state: per group the coordinates and rates of every body, then
+    /// Length of the flattened state: per group the coordinates and rates of every body and its
+    /// friction bristles, then
     /// its track window's state (when it has one).
     pub fn state_len(&self) -> usize {
         self.groups
             .iter()
-            .map(|g| 12 * g.system.bodies().len() + g.track.as_ref().map_or(0, |t| t.initial.len()))
+            .map(|g| g.system.state().flat_len() + g.track.as_ref().map_or(0, |t| t.initial.len()))
             .sum()
     }
 
@@ -1067,9 +1064,7 @@ impl FocusedTrain {
                 Some(t) if elastic => &t.initial_bodies,
                 _ => &g.initial,
             };
-            for c in bodies.q.iter().chain(&bodies.v) {
-                out.extend_from_slice(c);
-            }
+            bodies.write_flat(&mut out);
             if let Some(t) = &g.track {
                 out.extend_from_slice(&t.initial);
             }
@@ -1081,11 +1076,7 @@ impl FocusedTrain {
     pub fn read_flat(&mut self, flat: &[f64]) {
         let mut k = 0;
         for g in self.groups.iter_mut() {
-            let s = g.system.state_mut();
-            for c in s.q.iter_mut().chain(s.v.iter_mut()) {
-                c.copy_from_slice(&flat[k..k + 6]);
-                k += 6;
-            }
+            k += g.system.state_mut().read_flat(&flat[k..]);
             if let Some(t) = g.track.as_mut() {
                 let n = t.initial.len();
                 t.window.read_state(&flat[k..k + n]);
@@ -1098,11 +1089,7 @@ impl FocusedTrain {
     pub fn write_flat(&self, flat: &mut [f64]) {
         let mut k = 0;
         for g in &self.groups {
-            let s = g.system.state();
-            for c in s.q.iter().chain(&s.v) {
-                flat[k..k + 6].copy_from_slice(c);
-                k += 6;
-            }
+            k += g.system.state().copy_to_flat(&mut flat[k..]);
             if let Some(t) = &g.track {
                 let n = t.initial.len();
                 t.window.write_state(&mut flat[k..k + n]);

@@ -1,11 +1,11 @@
 //! A small rigid multibody system for the focused vehicles (MODEL.md §6): bodies with up to six
 //! degrees of freedom in the frame that moves with the train, joined by force elements
-//! (spring–dampers with clearances and stops, smoothed Coulomb friction), carried by wheelsets
-//! on the wheel–rail force element ([`super::contact`]), and joined to each other and to their
-//! single-mass neighbours by the couplers' swing (MODEL.md §4). The wagon and locomotive models
-//! ([`super::c80`], [`super::hxd1`]) are assemblies of these parts; a focus group of coupled
-//! vehicles is one system, so the couplers between them act on both car bodies within the same
-//! integrator stage.
+//! (spring–dampers with clearances and stops, Coulomb friction smoothed or sticking), carried
+//! by wheelsets on the wheel–rail force element ([`super::contact`]), and joined to each other
+//! and to their single-mass neighbours by the couplers' swing (MODEL.md §4). The wagon and
+//! locomotive models ([`super::c80`], [`super::hxd1`]) are assemblies of these parts; a focus
+//! group of coupled vehicles is one system, so the couplers between them act on both car bodies
+//! within the same integrator stage.
 //!
 //! # Frames and coordinates
 //!
@@ -171,11 +171,75 @@ pub struct Bar {
     pub c: f64,
 }
 
-/// Smoothed Coulomb friction in the plane of the sliding axes at the points of a link, with a
-/// normal load that follows the compression of the element along `normal_axis`:
-/// N = max(N₀ + k_N·(−d_normal), 0), force on b = −μN·v/√(|v|² + v_s²) (v the sliding velocity).
-/// The friction wedges of the three-piece bogie (their normal load set by the wedge springs),
-/// the side bearings.
+/// How a friction element behaves below sliding.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FrictionLaw {
+    /// Coulomb friction with its sign smoothed below `speed` (m/s, or rad/s for a torque):
+    /// f = −μN·v/√(|v|² + speed²). Below `speed` it is a viscous damper μN/speed: it never
+    /// sticks, and at small amplitude it damps where dry friction would lock.
+    Smoothed { speed: f64 },
+    /// Dahl's law: a bristle z, the elastic presliding displacement of the faces, in series
+    /// with the slider: f = −σ₀z − σ₁ż with ż = v − σ₀|v|z/(μN) (|σ₀z| ≤ μN). At small
+    /// motion the faces stick (a spring σ₀ with a little damping σ₁), in steady sliding
+    /// σ₀z → μN along v; the friction holds a force below μN at rest. The bristle is a state of
+    /// the system ([`MultibodyState::bristle`]); `slot` is its index there, set by
+    /// [`Multibody::new`].
+    Dahl {
+        /// σ₀ [N/m] (or N·m/rad for a torque).
+        stiffness: f64,
+        /// σ₁ [N·s/m] (or N·m·s/rad).
+        damping: f64,
+        slot: usize,
+    },
+}
+
+/// The friction wedge's balance on its slope face: a wedge pressed up by its spring F_s between
+/// the column (vertical, friction μ_c) and the bolster's slope face (angle α to the vertical,
+/// friction angle φ_s = atan μ_s) bears on the column with N = cot(α ± φ_s)·(F_s + f), f the
+/// column's friction on the wedge, upward positive. The slope face takes its friction at the
+/// limit, opposing the wedge's tendency to slide along it as the column holds it back: up the
+/// slope when the bolster moves down (f > 0: cot(α + φ_s)), down when it moves up
+/// (f < 0: cot(α − φ_s)). Sliding on the column, f = ±μ_c N, so
+/// N = F_s·cot(α + φ_s)/(1 − μ_c cot(α + φ_s)) on loading and
+/// F_s·cot(α − φ_s)/(1 + μ_c cot(α − φ_s)) on unloading: the variable friction of the
+/// K-series wedge, different in the two directions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WedgeSlope {
+    /// cot(α + φ_s) [-] (bolster moving down relative to the column).
+    pub cot_loading: f64,
+    /// cot(α − φ_s) [-] (bolster moving up).
+    pub cot_unloading: f64,
+}
+
+impl WedgeSlope {
+    /// The slope of a wedge at `angle` [rad] to the vertical with slope-face friction `mu`.
+    pub fn new(angle: f64, mu: f64) -> Self {
+        let phi = mu.atan();
+        Self {
+            cot_loading: 1.0 / (angle + phi).tan(),
+            cot_unloading: 1.0 / (angle - phi).tan(),
+        }
+    }
+
+    /// The column's normal load for a spring force `spring` and the column's friction on the
+    /// wedge `f` (upward positive), bounded by its values at sliding (column friction `mu`).
+    fn normal(&self, spring: f64, f: f64, mu: f64) -> f64 {
+        if f >= 0.0 {
+            let r = self.cot_loading;
+            (r * (spring + f)).min(r * spring / (1.0 - mu * r))
+        } else {
+            let r = self.cot_unloading;
+            (r * (spring + f)).max(r * spring / (1.0 + mu * r))
+        }
+        .max(0.0)
+    }
+}
+
+/// Coulomb friction in the plane of the sliding axes at the points of a link, with a normal
+/// load that follows the compression of the element along `normal_axis`:
+/// F = max(N₀ + k_N·(−d_normal), 0), and N = F or, for a friction wedge, N from the wedge's
+/// balance on its slope ([`WedgeSlope`], F the wedge spring's force). The friction wedges of
+/// the three-piece bogie, the side bearings.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Friction {
     pub sliding: [bool; 3],
@@ -183,11 +247,14 @@ pub struct Friction {
     pub normal_preload: f64,
     pub normal_gain: f64,
     pub mu: f64,
-    pub smoothing_speed: f64,
+    pub law: FrictionLaw,
+    /// A wedge's slope: the normal load from its balance (`normal_axis` is then its column's
+    /// sliding direction, the vertical).
+    pub slope: Option<WedgeSlope>,
 }
 
-/// Smoothed Coulomb friction torque about `axis` between the bodies of a link (the centre
-/// plate): limit μ·N·r_eff, N from the compression as in [`Friction`].
+/// Coulomb friction torque about `axis` between the bodies of a link (the centre plate): limit
+/// μ·N·r_eff, N from the compression as in [`Friction`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FrictionTorque {
     pub axis: usize,
@@ -196,7 +263,52 @@ pub struct FrictionTorque {
     pub normal_gain: f64,
     /// μ·r_eff [m].
     pub mu_arm: f64,
-    pub smoothing_rate: f64,
+    pub law: FrictionLaw,
+}
+
+/// Below this friction limit [N] (N·m) a Dahl bristle relaxes as if the limit were this: the
+/// relaxation rate σ₀|v|/(μN) grows without bound as a face unloads, and an explicit step
+/// must not see it. The force itself stays within the true μN.
+const DAHL_LIMIT_FLOOR: f64 = 2.0e3;
+
+/// A Dahl bristle's rate ż and the largest bristle |z| its friction limit allows, μN/σ₀.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct BristleRate {
+    pub rate: [f64; 3],
+    pub cap: f64,
+}
+
+/// Force and bristle rate of one Dahl friction direction set: `z` the bristle, `v` the sliding
+/// velocity (axes not sliding are zero in both), `limit` μN. Returns (force on b, ż and cap).
+fn dahl(
+    stiffness: f64,
+    damping: f64,
+    z: [f64; 3],
+    v: [f64; 3],
+    limit: f64,
+) -> ([f64; 3], BristleRate) {
+    let speed = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let relaxed_limit = limit.max(DAHL_LIMIT_FLOOR);
+    // A bristle beyond its limit (an explicit stage overshooting in fast sliding) counts as at
+    // its limit: the rate and the force stay bounded.
+    let cap = relaxed_limit / stiffness;
+    let size = (z[0] * z[0] + z[1] * z[1] + z[2] * z[2]).sqrt();
+    let z_scale = if size > cap { cap / size } else { 1.0 };
+    let relax = stiffness * speed / relaxed_limit;
+    // The spring force stays within the true limit μN (below the floor too).
+    let spring_scale = z_scale
+        * if stiffness * size * z_scale > limit {
+            limit / (stiffness * size * z_scale)
+        } else {
+            1.0
+        };
+    let mut rate = [0.0; 3];
+    let mut f = [0.0; 3];
+    for i in 0..3 {
+        rate[i] = v[i] - relax * z_scale * z[i];
+        f[i] = -(stiffness * spring_scale * z[i] + damping * rate[i]);
+    }
+    (f, BristleRate { rate, cap })
 }
 
 /// A force element.
@@ -333,11 +445,60 @@ pub struct FrameInputs {
     pub curvature: f64,
 }
 
-/// The system's state: coordinates and rates of every body.
+/// The system's state: coordinates and rates of every body, and the bristles of its sticking
+/// friction elements ([`FrictionLaw::Dahl`]).
 #[derive(Debug, Clone, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct MultibodyState {
     pub q: Vec<Coords>,
     pub v: Vec<Coords>,
+    /// Presliding displacement of each Dahl friction element, in the frame's axes [m] (a
+    /// torque's about its axis [rad]).
+    pub bristle: Vec<[f64; 3]>,
+}
+
+impl MultibodyState {
+    /// Number of f64 values in the flattened form.
+    pub fn flat_len(&self) -> usize {
+        12 * self.q.len() + 3 * self.bristle.len()
+    }
+
+    /// Appends the flattened form (q, v, bristles).
+    pub fn write_flat(&self, out: &mut Vec<f64>) {
+        for c in self.q.iter().chain(&self.v) {
+            out.extend_from_slice(c);
+        }
+        for z in &self.bristle {
+            out.extend_from_slice(z);
+        }
+    }
+
+    /// Reads the flattened form from the front of `flat`; returns the number of values read.
+    pub fn read_flat(&mut self, flat: &[f64]) -> usize {
+        let mut k = 0;
+        for c in self.q.iter_mut().chain(self.v.iter_mut()) {
+            c.copy_from_slice(&flat[k..k + 6]);
+            k += 6;
+        }
+        for z in self.bristle.iter_mut() {
+            z.copy_from_slice(&flat[k..k + 3]);
+            k += 3;
+        }
+        k
+    }
+
+    /// Writes the flattened form into the front of `flat`; returns the number of values.
+    pub fn copy_to_flat(&self, flat: &mut [f64]) -> usize {
+        let mut k = 0;
+        for c in self.q.iter().chain(&self.v) {
+            flat[k..k + 6].copy_from_slice(c);
+            k += 6;
+        }
+        for z in &self.bristle {
+            flat[k..k + 3].copy_from_slice(z);
+            k += 3;
+        }
+        k
+    }
 }
 
 /// Work arrays of one RK4 step (allocated once).
@@ -346,6 +507,7 @@ struct Work {
     stage: MultibodyState,
     k: [MultibodyState; 4],
     force: Vec<Coords>,
+    bristle_rate: Vec<BristleRate>,
     wheels: Vec<WheelsetForces>,
 }
 
@@ -380,14 +542,17 @@ pub struct Multibody {
     accelerations: Vec<Coords>,
     /// Step means (RK4 weights) of each wheelset's forces on the rails over the last step.
     rail_loads: Vec<RailLoads>,
+    /// Bristle rates at the last evaluation of the outputs.
+    bristle_rates: Vec<BristleRate>,
     work: Work,
     time: f64,
 }
 
-fn zeros(n: usize) -> MultibodyState {
+fn zeros(n: usize, bristles: usize) -> MultibodyState {
     MultibodyState {
         q: vec![[0.0; 6]; n],
         v: vec![[0.0; 6]; n],
+        bristle: vec![[0.0; 3]; bristles],
     }
 }
 
@@ -423,11 +588,23 @@ fn stop_excess(d: f64, lo: f64, hi: f64) -> f64 {
 impl Multibody {
     pub fn new(
         bodies: Vec<Body>,
-        elements: Vec<Element>,
+        mut elements: Vec<Element>,
         wheelsets: Vec<WheelsetSlot>,
         couplers: Vec<Coupler>,
     ) -> Self {
         let n = bodies.len();
+        let mut nb = 0;
+        for e in elements.iter_mut() {
+            let law = match &mut e.kind {
+                ElementKind::Friction(f) => &mut f.law,
+                ElementKind::FrictionTorque(f) => &mut f.law,
+                _ => continue,
+            };
+            if let FrictionLaw::Dahl { slot, .. } = law {
+                *slot = nb;
+                nb += 1;
+            }
+        }
         let (nw, nc) = (wheelsets.len(), couplers.len());
         let vehicles = bodies.iter().map(|b| b.vehicle + 1).max().unwrap_or(0);
         Self {
@@ -441,17 +618,19 @@ impl Multibody {
             frames: vec![FrameInputs::default(); vehicles],
             track_shift: vec![CentreLine::default(); nw],
             neighbour_track: vec![[0.0; 4]; nc],
-            state: zeros(n),
+            state: zeros(n, nb),
             wheel_forces: vec![WheelsetForces::default(); nw],
             coupler_outputs: vec![CouplerOutput::default(); nc],
             accelerations: vec![[0.0; 6]; n],
             work: Work {
-                stage: zeros(n),
-                k: [zeros(n), zeros(n), zeros(n), zeros(n)],
+                stage: zeros(n, nb),
+                k: [zeros(n, nb), zeros(n, nb), zeros(n, nb), zeros(n, nb)],
                 force: vec![[0.0; 6]; n],
+                bristle_rate: vec![BristleRate::default(); nb],
                 wheels: vec![WheelsetForces::default(); nw],
             },
             rail_loads: vec![RailLoads::default(); nw],
+            bristle_rates: vec![BristleRate::default(); nb],
             time: 0.0,
         }
     }
@@ -489,6 +668,7 @@ impl Multibody {
 
     pub fn set_state(&mut self, state: MultibodyState) {
         assert_eq!(state.q.len(), self.bodies.len());
+        assert_eq!(state.bristle.len(), self.state.bristle.len());
         self.state = state;
     }
 
@@ -517,6 +697,7 @@ impl Multibody {
         &self,
         s: &MultibodyState,
         force: &mut [Coords],
+        bristle_rate: &mut [BristleRate],
         wheel_out: Option<&mut [WheelsetForces]>,
         coupler_out: Option<&mut [CouplerOutput]>,
     ) -> Result<()> {
@@ -527,7 +708,7 @@ impl Multibody {
             f[Z] = -b.mass * (GRAVITY + frame.speed * frame.speed * frame.curvature);
         }
         for e in &self.elements {
-            self.apply_element(e, s, force);
+            Self::apply_element(e, s, force, bristle_rate);
         }
         self.apply_wheelsets(s, force, wheel_out)?;
         self.apply_couplers(s, force, coupler_out);
@@ -575,7 +756,12 @@ impl Multibody {
         }
     }
 
-    fn apply_element(&self, e: &Element, s: &MultibodyState, force: &mut [Coords]) {
+    fn apply_element(
+        e: &Element,
+        s: &MultibodyState,
+        force: &mut [Coords],
+        bristle_rate: &mut [BristleRate],
+    ) {
         let l = &e.link;
         let (qa, va) = Self::body_q(s, l.a);
         let (qb, vb) = Self::body_q(s, l.b);
@@ -628,27 +814,78 @@ impl Multibody {
                 Self::add_at_arm(force, l.a, arm_a, [-f[0], -f[1], -f[2]]);
             }
             ElementKind::Friction(fr) => {
-                let n = normal_load(fr.normal_axis, fr.normal_preload, fr.normal_gain);
-                let mut speed2 = fr.smoothing_speed * fr.smoothing_speed;
-                for (slides, v) in fr.sliding.iter().zip(dv) {
-                    if *slides {
-                        speed2 += v * v;
-                    }
-                }
-                let scale = fr.mu * n / speed2.sqrt();
-                let mut f = [0.0; 3];
+                let spring = normal_load(fr.normal_axis, fr.normal_preload, fr.normal_gain);
+                let mut v = [0.0; 3];
                 for i in 0..3 {
                     if fr.sliding[i] {
-                        f[i] = -scale * dv[i];
+                        v[i] = dv[i];
                     }
                 }
+                let f = match fr.law {
+                    FrictionLaw::Smoothed { speed } => {
+                        let scale =
+                            1.0 / (speed * speed + v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+                        let n = match &fr.slope {
+                            // Sliding, the column's friction on the wedge is −μN·v_n/|v|: the
+                            // balance N = cot·(F_s + f) solved for N.
+                            Some(slope) => {
+                                let s = -v[fr.normal_axis] * scale;
+                                let r = if s >= 0.0 {
+                                    slope.cot_loading
+                                } else {
+                                    slope.cot_unloading
+                                };
+                                (r * spring / (1.0 - r * fr.mu * s)).max(0.0)
+                            }
+                            None => spring,
+                        };
+                        let mut f = [0.0; 3];
+                        for i in 0..3 {
+                            f[i] = -fr.mu * n * scale * v[i];
+                        }
+                        f
+                    }
+                    FrictionLaw::Dahl {
+                        stiffness,
+                        damping,
+                        slot,
+                    } => {
+                        let z = s.bristle[slot];
+                        let n = match &fr.slope {
+                            Some(slope) => {
+                                slope.normal(spring, -stiffness * z[fr.normal_axis], fr.mu)
+                            }
+                            None => spring,
+                        };
+                        let (f, rate) = dahl(stiffness, damping, z, v, fr.mu * n);
+                        bristle_rate[slot] = rate;
+                        f
+                    }
+                };
                 Self::add_at_arm(force, l.b, arm_b, f);
                 Self::add_at_arm(force, l.a, arm_a, [-f[0], -f[1], -f[2]]);
             }
             ElementKind::FrictionTorque(ft) => {
                 let n = normal_load(ft.normal_axis, ft.normal_preload, ft.normal_gain);
                 let w = vb[3 + ft.axis] - va[3 + ft.axis];
-                let t = -ft.mu_arm * n * w / (w * w + ft.smoothing_rate * ft.smoothing_rate).sqrt();
+                let t = match ft.law {
+                    FrictionLaw::Smoothed { speed } => {
+                        -ft.mu_arm * n * w / (w * w + speed * speed).sqrt()
+                    }
+                    FrictionLaw::Dahl {
+                        stiffness,
+                        damping,
+                        slot,
+                    } => {
+                        let mut z = [0.0; 3];
+                        z[ft.axis] = s.bristle[slot][ft.axis];
+                        let mut v = [0.0; 3];
+                        v[ft.axis] = w;
+                        let (f, rate) = dahl(stiffness, damping, z, v, ft.mu_arm * n);
+                        bristle_rate[slot] = rate;
+                        f[ft.axis]
+                    }
+                };
                 let mut m = [0.0; 3];
                 m[ft.axis] = t;
                 Self::add_torque(force, l.b, m);
@@ -840,14 +1077,17 @@ impl Multibody {
         let mut wheel = std::mem::take(&mut self.wheel_forces);
         let mut coupler = std::mem::take(&mut self.coupler_outputs);
         let mut force = std::mem::take(&mut self.work.force);
+        let mut bristle = std::mem::take(&mut self.bristle_rates);
         let r = self.forces(
             &self.state,
             &mut force,
+            &mut bristle,
             Some(&mut wheel),
             Some(&mut coupler),
         );
         self.wheel_forces = wheel;
         self.coupler_outputs = coupler;
+        self.bristle_rates = bristle;
         let mut acc = std::mem::take(&mut self.accelerations);
         self.accelerate(&force, &mut acc);
         self.accelerations = acc;
@@ -860,10 +1100,16 @@ impl Multibody {
         &self.accelerations
     }
 
+    /// Rates of the Dahl friction bristles at the last evaluation of the outputs.
+    pub fn bristle_rates(&self) -> &[BristleRate] {
+        &self.bristle_rates
+    }
+
     /// Generalized forces at the current state (for tests and the static solution).
     pub fn generalized_forces(&self) -> Result<Vec<Coords>> {
         let mut f = vec![[0.0; 6]; self.bodies.len()];
-        self.forces(&self.state, &mut f, None, None)?;
+        let mut rate = vec![BristleRate::default(); self.state.bristle.len()];
+        self.forces(&self.state, &mut f, &mut rate, None, None)?;
         Ok(f)
     }
 
@@ -896,6 +1142,7 @@ impl Multibody {
             if stage == 0 {
                 w.stage.q.copy_from_slice(&self.state.q);
                 w.stage.v.copy_from_slice(&self.state.v);
+                w.stage.bristle.copy_from_slice(&self.state.bristle);
             } else {
                 let prev = &w.k[stage - 1];
                 let c = c_stage * h;
@@ -905,14 +1152,51 @@ impl Multibody {
                         w.stage.v[i][k] = self.state.v[i][k] + c * prev.v[i][k];
                     }
                 }
+                for (z, (z0, dz)) in w
+                    .stage
+                    .bristle
+                    .iter_mut()
+                    .zip(self.state.bristle.iter().zip(&prev.bristle))
+                {
+                    for k in 0..3 {
+                        z[k] = z0[k] + c * dz[k];
+                    }
+                }
             }
-            self.forces(&w.stage, &mut w.force, Some(&mut w.wheels), None)?;
+            self.forces(
+                &w.stage,
+                &mut w.force,
+                &mut w.bristle_rate,
+                Some(&mut w.wheels),
+                None,
+            )?;
             for (l, f) in self.rail_loads.iter_mut().zip(&w.wheels) {
                 l.add_stage(WEIGHT[stage], f);
             }
             let k = &mut w.k[stage];
             k.q.copy_from_slice(&w.stage.v);
+            for (dz, b) in k.bristle.iter_mut().zip(&w.bristle_rate) {
+                *dz = b.rate;
+            }
             self.accelerate(&w.force, &mut k.v);
+        }
+        for (j, z) in self.state.bristle.iter_mut().enumerate() {
+            for (k, zk) in z.iter_mut().enumerate() {
+                let dz = w.k[0].bristle[j][k]
+                    + 2.0 * w.k[1].bristle[j][k]
+                    + 2.0 * w.k[2].bristle[j][k]
+                    + w.k[3].bristle[j][k];
+                *zk += h / 6.0 * dz;
+            }
+            // Sliding fast, the bristle's relaxation σ₀|v|/(μN) outruns an explicit step; its
+            // true value then sits at the friction limit, where the step puts it back.
+            let cap = w.bristle_rate[j].cap;
+            let size = (z[0] * z[0] + z[1] * z[1] + z[2] * z[2]).sqrt();
+            if size > cap {
+                for c in z.iter_mut() {
+                    *c *= cap / size;
+                }
+            }
         }
         for i in 0..self.bodies.len() {
             for k in 0..6 {
@@ -946,7 +1230,7 @@ impl Multibody {
     /// freedom without static stiffness (a free wheelset's yaw at rest) stay where the guess
     /// puts them: the Levenberg–Marquardt term keeps the Jacobian regular. Converged when every
     /// residual force is below 1e-7 of the system's weight.
-    pub fn settle(&mut self, guess: MultibodyState) -> Result<usize> {
+    pub fn settle(&mut self, guess: Vec<Coords>) -> Result<usize> {
         let frames = self.frames.clone();
         for f in self.frames.iter_mut() {
             *f = FrameInputs::default();
@@ -956,7 +1240,7 @@ impl Multibody {
         r
     }
 
-    fn settle_at_rest(&mut self, guess: MultibodyState) -> Result<usize> {
+    fn settle_at_rest(&mut self, guess: Vec<Coords>) -> Result<usize> {
         let free: Vec<(usize, usize)> = self
             .bodies
             .iter()
@@ -965,10 +1249,10 @@ impl Multibody {
             .collect();
         let n = free.len();
         let weight: f64 = self.bodies.iter().map(|b| b.mass * GRAVITY).sum();
-        self.state = guess;
-        for v in self.state.v.iter_mut() {
-            *v = [0.0; 6];
-        }
+        assert_eq!(guess.len(), self.bodies.len());
+        // At rest, with the sticking faces unstrained in the equilibrium.
+        self.state = zeros(self.bodies.len(), self.state.bristle.len());
+        self.state.q = guess;
         let residual = |mb: &Multibody| -> Result<Vec<f64>> {
             let f = mb.generalized_forces()?;
             Ok(free.iter().map(|&(i, k)| f[i][k]).collect())
@@ -1080,7 +1364,7 @@ mod tests {
             }),
         };
         let mut mb = Multibody::new(vec![body], vec![spring], vec![], vec![]);
-        mb.settle(zeros(1)).unwrap();
+        mb.settle(vec![[0.0; 6]]).unwrap();
         let z0 = mb.state().q[0][Z];
         assert!((z0 + m * GRAVITY / k).abs() < 1e-9, "{z0}");
         let mut s = mb.state().clone();
@@ -1118,15 +1402,116 @@ mod tests {
                 normal_preload: 1000.0,
                 normal_gain: 0.0,
                 mu: 0.3,
-                smoothing_speed: 1e-3,
+                law: FrictionLaw::Smoothed { speed: 1e-3 },
+                slope: None,
             }),
         };
         let mut mb = Multibody::new(vec![body], vec![friction], vec![], vec![]);
-        let mut s = zeros(1);
+        let mut s = zeros(1, 0);
         s.v[0][X] = 1.0;
         mb.set_state(s);
         let f = mb.generalized_forces().unwrap();
         assert!((f[0][X] + 300.0).abs() < 1e-3, "{:?}", f[0]);
+    }
+
+    /// A block on Dahl friction (μN = 3 kN) pulled by a constant force below μN stays stuck, its
+    /// faces strained along Dahl's presliding curve; pulled above μN it slides, and in steady
+    /// sliding the friction is μN.
+    #[test]
+    fn dahl_friction_sticks_below_mu_n_and_slides_at_it() {
+        let run = |pull: f64, seconds: f64| {
+            let body = Body::new("block", 100.0, [1.0; 3], [0.0; 3])
+                .lock(Y)
+                .lock(Z)
+                .lock(ROLL)
+                .lock(PITCH)
+                .lock(YAW);
+            let link = Link {
+                a: GROUND,
+                pa: [0.0; 3],
+                b: 0,
+                pb: [0.0; 3],
+            };
+            let friction = Element {
+                link,
+                kind: ElementKind::Friction(Friction {
+                    sliding: [true, false, false],
+                    normal_axis: Z,
+                    normal_preload: 10e3,
+                    normal_gain: 0.0,
+                    mu: 0.3,
+                    law: FrictionLaw::Dahl {
+                        stiffness: 1e7,
+                        damping: 2e4,
+                        slot: 0,
+                    },
+                    slope: None,
+                }),
+            };
+            let pull = Element {
+                link,
+                kind: ElementKind::Spring(SpringDamper {
+                    preload: [pull, 0.0, 0.0],
+                    ..Default::default()
+                }),
+            };
+            let mut mb = Multibody::new(vec![body], vec![friction, pull], vec![], vec![]);
+            for _ in 0..(seconds / 1e-4) as usize {
+                mb.step(1e-4).unwrap();
+            }
+            mb.update_outputs().unwrap();
+            (
+                mb.state().q[0][X],
+                mb.state().v[0][X],
+                mb.accelerations()[0][X],
+            )
+        };
+        // Dahl's presliding curve σ₀z = μN(1 − e^(−σ₀x/μN)) reaches 2 kN at
+        // x = −(μN/σ₀)·ln(1/3) = 0.33 mm; the suddenly applied pull overshoots past μN and
+        // slips a little further before the block comes to rest, held.
+        let (x, v, a) = run(2000.0, 2.0);
+        assert!(x > 3.3e-4 && x < 1e-3, "stuck at {x} m");
+        assert!(v.abs() < 1e-6 && a.abs() < 1e-3, "{v} m/s, {a} m/s²");
+        // 4 kN against 3 kN: the block accelerates at (4000 − 3000)/100 m/s² once sliding.
+        let (_, v, a) = run(4000.0, 1.0);
+        assert!((a - 10.0).abs() < 0.05, "{a} m/s²");
+        assert!((v - 10.0).abs() < 0.1, "{v} m/s");
+    }
+
+    /// The wedge's normal load at sliding is the closed form of its balance, larger on loading
+    /// than on unloading without slope friction; the slope face's friction moves both.
+    #[test]
+    fn wedge_normal_load_follows_its_balance() {
+        let (alpha, mu_c) = (45f64.to_radians(), 0.3);
+        let plain = WedgeSlope::new(alpha, 0.0);
+        let spring = 1000.0;
+        // Sliding on the column: f = ±μ_c N, N = F_s/(tan α ∓ μ_c).
+        let load = plain.normal(spring, 1e9, mu_c);
+        let unload = plain.normal(spring, -1e9, mu_c);
+        assert!(
+            (load - spring / (alpha.tan() - mu_c)).abs() < 1e-9,
+            "{load}"
+        );
+        assert!(
+            (unload - spring / (alpha.tan() + mu_c)).abs() < 1e-9,
+            "{unload}"
+        );
+        // Stuck, the normal load follows the column's friction between the two.
+        let stuck = plain.normal(spring, 100.0, mu_c);
+        assert!((stuck - 1100.0 / alpha.tan()).abs() < 1e-9);
+        // With slope friction μ_s: cot(α ± atan μ_s) in place of cot α.
+        let rough = WedgeSlope::new(alpha, 0.2);
+        let r = 1.0 / (alpha + 0.2f64.atan()).tan();
+        let load = rough.normal(spring, 1e9, mu_c);
+        assert!(
+            (load - r * spring / (1.0 - mu_c * r)).abs() < 1e-9,
+            "{load}"
+        );
+        // Equilibrium of the wedge at that load: x: N = P cos α − f_s sin α, z: F_s + μ_c N =
+        // P sin α + f_s cos α with f_s = μ_s P (down the slope).
+        let p = load / (alpha.cos() - 0.2 * alpha.sin());
+        let vertical = spring + mu_c * load - p * (alpha.sin() + 0.2 * alpha.cos());
+        assert!(vertical.abs() < 1e-9, "{vertical}");
     }
 
     #[test]

@@ -101,7 +101,11 @@ pub struct FrictionWedge {
     pub friction_column: f64,
     pub friction_slope: f64,
     pub spring_preload_excess: f64,
-    pub smoothing_speed: f64,
+    /// Dahl's bristle stiffness σ₀ of each wedge's column face: the faces' elastic presliding
+    /// before they slide [N/m].
+    pub stick_stiffness: f64,
+    /// Dahl's bristle damping σ₁ of each wedge's column face [N s/m].
+    pub stick_damping: f64,
     /// Longitudinal distance from the spring nest's centre to each of a side's two wedges (the
     /// column faces before and behind the bolster end) [m].
     pub semi_spacing: f64,
@@ -113,7 +117,10 @@ pub struct CentrePlate {
     pub friction: f64,
     pub kz: f64,
     pub k_horizontal: f64,
-    pub smoothing_rate: f64,
+    /// Dahl's bristle stiffness of the bowl's yaw friction: its presliding torsion [N m/rad].
+    pub stick_stiffness: f64,
+    /// Dahl's bristle damping of the bowl's yaw friction [N m s/rad].
+    pub stick_damping: f64,
 }
 
 #[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
@@ -124,7 +131,11 @@ pub struct SideBearing {
     pub friction: f64,
     pub travel_to_stop: f64,
     pub stop_stiffness: f64,
-    pub smoothing_speed: f64,
+    /// Dahl's bristle stiffness of the bearing's horizontal friction: the shear of its
+    /// elastic element and cap before the cap slides on the body's wear plate [N/m].
+    pub stick_stiffness: f64,
+    /// Dahl's bristle damping of the bearing's horizontal friction [N s/m].
+    pub stick_damping: f64,
 }
 
 #[derive(Debug, Clone, Copy, Deserialize, PartialEq)]

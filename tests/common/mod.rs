@@ -459,14 +459,9 @@ fn stand_alone_parts_on(
 fn settled_alone(
     a: heavy_haul_train::vehicle::assembly::Assembly,
 ) -> heavy_haul_train::vehicle::multibody::Multibody {
-    use heavy_haul_train::vehicle::multibody::{Multibody, MultibodyState};
-    let n = a.guess.len();
+    use heavy_haul_train::vehicle::multibody::Multibody;
     let mut mb = Multibody::new(a.bodies, a.elements, a.wheelsets, a.internal_couplers);
-    mb.settle(MultibodyState {
-        q: a.guess,
-        v: vec![[0.0; 6]; n],
-    })
-    .expect("the vehicle settles");
+    mb.settle(a.guess).expect("the vehicle settles");
     mb
 }
 

@@ -1,6 +1,7 @@
 //! Linear modes of a multibody system running at constant speed: the Jacobian of its equations
-//! of motion by central differences of the accelerations about its present state (the smoothed
-//! friction then acts as the viscous damping it is at small amplitude), its complex eigenvalues
+//! of motion by central differences of the accelerations about its present state (a smoothed
+//! friction then acts as the viscous damping it is at small amplitude, a sticking one as its
+//! presliding spring), its complex eigenvalues
 //! and, by inverse iteration, the shape of each. Shared by the lateral-stability study
 //! (examples/wagon_stability.rs) and the tests that pin its findings.
 
@@ -19,7 +20,8 @@ pub struct Mode {
 const DOF: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
 
 /// The Jacobian of `mb`'s first-order equations of motion about its present state (positions
-/// then velocities of its free coordinates) and those coordinates as (body, dof).
+/// then velocities of its free coordinates, then the components of its friction bristles) and
+/// those coordinates as (body, dof).
 fn jacobian(mb: &mut Multibody) -> (DMatrix<f64>, Vec<(usize, usize)>) {
     let base = mb.state().clone();
     let dofs: Vec<(usize, usize)> = mb
@@ -29,34 +31,37 @@ fn jacobian(mb: &mut Multibody) -> (DMatrix<f64>, Vec<(usize, usize)>) {
         .flat_map(|(i, b)| (0..6).filter(move |&k| !b.locked[k]).map(move |k| (i, k)))
         .collect();
     let n = dofs.len();
-    let mut accelerations = |q: &[f64], u: &[f64]| -> Vec<f64> {
+    let nz = 3 * base.bristle.len();
+    let size = 2 * n + nz;
+    // The rates of the velocities and of the bristles at the state base + dx.
+    let mut rates = |dx: &[f64]| -> Vec<f64> {
         let mut s = base.clone();
         for (j, &(i, k)) in dofs.iter().enumerate() {
-            s.q[i][k] += q[j];
-            s.v[i][k] += u[j];
+            s.q[i][k] += dx[j];
+            s.v[i][k] += dx[n + j];
+        }
+        for (j, z) in dx[2 * n..].iter().enumerate() {
+            s.bristle[j / 3][j % 3] += z;
         }
         mb.set_state(s);
         mb.update_outputs()
             .expect("the linearization stays on the contact tables");
         let a = mb.accelerations();
-        dofs.iter().map(|&(i, k)| a[i][k]).collect()
+        let mut out: Vec<f64> = dofs.iter().map(|&(i, k)| a[i][k]).collect();
+        out.extend(mb.bristle_rates().iter().flat_map(|b| b.rate));
+        out
     };
-    let mut jacobian = DMatrix::<f64>::zeros(2 * n, 2 * n);
+    let mut jacobian = DMatrix::<f64>::zeros(size, size);
     for j in 0..n {
         jacobian[(j, n + j)] = 1.0;
     }
-    let zero = vec![0.0; n];
-    for j in 0..2 * n {
-        let eps = if j < n { 1e-7 } else { 1e-6 };
-        let mut plus = zero.clone();
-        plus[j % n] = eps;
+    for j in 0..size {
+        let eps = if j < n || j >= 2 * n { 1e-7 } else { 1e-6 };
+        let mut plus = vec![0.0; size];
+        plus[j] = eps;
         let minus: Vec<f64> = plus.iter().map(|x| -x).collect();
-        let (fp, fm) = if j < n {
-            (accelerations(&plus, &zero), accelerations(&minus, &zero))
-        } else {
-            (accelerations(&zero, &plus), accelerations(&zero, &minus))
-        };
-        for r in 0..n {
+        let (fp, fm) = (rates(&plus), rates(&minus));
+        for r in 0..n + nz {
             jacobian[(n + r, j)] = (fp[r] - fm[r]) / (2.0 * eps);
         }
     }
@@ -74,10 +79,11 @@ fn shape(
     l: Complex<f64>,
 ) -> Vec<(String, &'static str, f64)> {
     let n = dofs.len();
+    let size = jacobian.nrows();
     let complex = jacobian.map(|x| Complex::new(x, 0.0));
-    let shifted = &complex - DMatrix::<Complex<f64>>::identity(2 * n, 2 * n) * (l * 1.000001);
+    let shifted = &complex - DMatrix::<Complex<f64>>::identity(size, size) * (l * 1.000001);
     let lu = shifted.lu();
-    let mut x = DVector::<Complex<f64>>::from_element(2 * n, Complex::new(1.0, 0.0));
+    let mut x = DVector::<Complex<f64>>::from_element(size, Complex::new(1.0, 0.0));
     for _ in 0..3 {
         x = lu.solve(&x).expect("shifted matrix invertible");
         x /= Complex::new(x.norm(), 0.0);
