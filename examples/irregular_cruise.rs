@@ -4,7 +4,9 @@
 //!
 //! `cargo run --release --example irregular_cruise -- [rigid|elastic] [SECONDS] [VEHICLES]
 //! [SCALE]` (VEHICLES: the focused vehicles instead of the default ones, e.g. `107` or
-//! `106,107,108`, `default` for the default ones; SCALE: `irregularity.scale`, default 1)
+//! `106,107,108`, `default` for the default ones; SCALE: `irregularity.scale`, default 1).
+//! `TRACE=FROM,TO` (seconds) prints every step's P, Q and rail displacements of the first focused
+//! vehicle's wheels in between.
 #[path = "../tests/common/mod.rs"]
 mod common;
 use common::*;
@@ -25,6 +27,11 @@ fn main() {
     m.set_track_elastic(elastic);
     m.parameters_mut().irregularity_enabled = true;
     m.parameters_mut().irregularity_scale = args.get(4).map_or(1.0, |s| s.parse().expect("scale"));
+    // TRACE=from,to [s]: every step's wheel outputs of the first focused vehicle in between.
+    let trace: Option<(f64, f64)> = std::env::var("TRACE").ok().map(|v| {
+        let (a, b) = v.split_once(',').expect("TRACE=from,to");
+        (a.parse().expect("from"), b.parse().expect("to"))
+    });
     m.initialize(0.0);
     let wall = std::time::Instant::now();
     let steps = (seconds / 0.01).round() as usize;
@@ -32,6 +39,27 @@ fn main() {
         if let Err(e) = m.do_step(k as f64 * 0.01, 0.01) {
             println!("t = {:.2} s: {e:?}", m.time());
             return;
+        }
+        if let Some((from, to)) = trace {
+            let t = m.time();
+            if t >= from && t <= to {
+                // Wheelset by wheelset of the first focused vehicle: P, Q and the rail's
+                // lateral and vertical displacement of each wheel, left then right [kN, mm].
+                let w = &m.data().focus.wheel;
+                let mut line = format!("{t:.2}");
+                for ws in w.chunks(13).take(4) {
+                    for wheel in [&ws[0..6], &ws[6..12]] {
+                        line += &format!(
+                            " | {:6.1} {:6.1} {:5.2} {:5.2}",
+                            wheel[0] / 1e3,
+                            wheel[1] / 1e3,
+                            wheel[4] * 1e3,
+                            wheel[5] * 1e3
+                        );
+                    }
+                }
+                println!("{line}");
+            }
         }
         if (k + 1) % 100 == 0 {
             let d = m.data();

@@ -165,21 +165,21 @@ fn the_irregularity_scale_reaches_the_contacts() {
 
 /// The rails' lateral velocity in the creepages converges in the lateral track's step H
 /// (src/track/window.rs, "Creep damping"): the middle locomotive alone over the class-6
-/// irregularities on the elastic track for 5 s, with the lateral system at 2 × the vehicles'
-/// step (the default) and at their step, gives the same largest Q/P within 0.005 and ΔP/P̄
-/// within 0.01. Measured with the vehicles' step of 2×10⁻⁴ s and the two-point contact, at
+/// irregularities on the elastic track for 5 s, with the lateral system at the vehicles' step
+/// (the default since the wedges stuck, below) and at 2 × their step, gives the same largest
+/// Q/P within 0.005 and ΔP/P̄ within 0.01. Measured with the vehicles' step of 2×10⁻⁴ s and the two-point contact, at
 /// H = 8, 4 and 2 × 10⁻⁴ s: Q/P 0.1026 / 0.1059 / 0.1078, ΔP/P̄ 0.1485 / 0.1510 / 0.1514 —
 /// monotone, and H = 8×10⁻⁴ s (the default until the two-point contact, when it gave 0.1023
 /// against 0.1033) now 0.0052 off, so the default became 4×10⁻⁴ s.
 #[test]
 fn the_rails_lateral_velocity_in_the_creepages_converges_in_the_lateral_step() {
     let run = |ratio: usize| {
-        let mut m = if ratio == 2 {
+        let mut m = if ratio == 1 {
             default_with_focus(&[107])
         } else {
             default_with_focus_edited(&[107], "track/ballasted_75kg.toml", |t| {
                 t.replace(
-                    "lateral_step_ratio = 2 ",
+                    "lateral_step_ratio = 1 ",
                     &format!("lateral_step_ratio = {ratio} "),
                 )
             })
@@ -204,4 +204,31 @@ fn the_rails_lateral_velocity_in_the_creepages_converges_in_the_lateral_step() {
         (dpp - dpp_1).abs() < 0.01,
         "ΔP/P̄ {dpp:.4} against {dpp_1:.4}"
     );
+}
+
+/// Issue 18's acceptance in the train: the default focused vehicles (locomotive 107 with
+/// wagons 106 and 108 beside it, wagon 169 far back) cruising at 80 km/h over FRA class-6
+/// track at full amplitude, all four components, on the elastic track, for 30 s: Q/P < 0.5
+/// and ΔP/P̄ < 0.6 on every wheel. Measured: Q/P 0.27, ΔP/P̄ 0.30 (both at wagon 108). With
+/// the lateral track stepping at 2 × the vehicles' step (the default before this test) wagon
+/// 106 met a flange at 5–10 s with Q/P 0.93 and a wheel unloaded to ΔP/P̄ 0.95, where the
+/// vehicles' steps of 1e-4 and 1.25e-4 s gave 0.24 / 0.30: the rails' lateral motion, a step
+/// behind the flange's impact, unloaded the wheel.
+#[test]
+fn issue_18_the_default_focus_runs_class_6_at_full_amplitude_in_the_train() {
+    let mut m = default_model_3d();
+    m.set_track_elastic(true);
+    m.parameters_mut().irregularity_enabled = true;
+    m.parameters_mut().irregularity_scale = 1.0;
+    m.initialize(0.0);
+    for k in 0..300 {
+        m.do_step(k as f64 * 0.1, 0.1).expect("step succeeds");
+    }
+    let d = &m.data().focus;
+    println!(
+        "Q/P {:.3} at {:?}, ΔP/P̄ {:.3} at {:?}",
+        d.max_qp, d.max_qp_at, d.max_dpp, d.max_dpp_at
+    );
+    assert!(d.max_qp < 0.5, "Q/P {} at {:?}", d.max_qp, d.max_qp_at);
+    assert!(d.max_dpp < 0.6, "ΔP/P̄ {} at {:?}", d.max_dpp, d.max_dpp_at);
 }
