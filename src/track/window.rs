@@ -784,9 +784,9 @@ mod tests {
     /// The creep-damping correction neglects the heads' cross mobility between loads
     /// (module documentation): against a head's own mobility, the response of the other
     /// rail's head under the same wheelset and of the same rail's head under the next
-    /// wheelset, 1.8 m on (the shortest wheelbase), are small at the default lateral step
-    /// (H = 4×10⁻⁴ s: 4.8e-4 and 6.8e-4; the ratio is not monotone in H: at H = 2×10⁻⁴ s the
-    /// next wheelset's is 2.5e-3).
+    /// wheelset, 1.8 m on (the shortest wheelbase), stay below 1 % at the default lateral step
+    /// (H = 2×10⁻⁴ s since the lateral track steps with the vehicles: the next wheelset's is
+    /// 2.5e-3; at H = 4×10⁻⁴ s they were 4.8e-4 and 6.8e-4, the ratio not monotone in H).
     #[test]
     fn the_heads_cross_mobility_between_wheels_is_small() {
         let w = window();
@@ -798,7 +798,7 @@ mod tests {
             "own {own:.3e} m/N; other rail {other_rail:.2e}, next wheelset {next_wheelset:.2e}"
         );
         assert!(own > 0.0);
-        assert!(other_rail.abs() < 1e-3, "{other_rail}");
-        assert!(next_wheelset.abs() < 1e-3, "{next_wheelset}");
+        assert!(other_rail.abs() < 1e-2, "{other_rail}");
+        assert!(next_wheelset.abs() < 1e-2, "{next_wheelset}");
     }
 }
