@@ -45,6 +45,10 @@ pub struct Scratch {
     damping: Vec<f64>,
     c_prime: Vec<f64>,
     d_prime: Vec<f64>,
+    /// Each vehicle's friction impulse per unit mass h·F/m_eff, its capacity in the step [m/s].
+    friction_capacity: Vec<f64>,
+    /// The part of it the projection of the explicit step used, signed [m/s].
+    friction_used: Vec<f64>,
     /// Sum of the external forces on each vehicle in the last step, the retarding forces as
     /// realised by the projection (so Σ m_eff·Δv/h equals their sum exactly) [N].
     pub external_force: Vec<f64>,
@@ -64,6 +68,8 @@ impl Scratch {
             damping: vec![0.0; couplers],
             c_prime: vec![0.0; vehicles],
             d_prime: vec![0.0; vehicles],
+            friction_capacity: vec![0.0; vehicles],
+            friction_used: vec![0.0; vehicles],
             external_force: vec![0.0; vehicles],
             retarding_force: vec![0.0; vehicles],
             brake_share: vec![0.0; vehicles],
@@ -183,7 +189,13 @@ fn step_impl<const RECORD: bool>(
     let record = RECORD;
     let n = train.vehicle_count();
     evaluate_couplers(train, inputs, state, peaks, scratch);
-    // Explicit forces: v* = v + h·F/m_eff, kept in `d_prime` for the damping solve.
+    // Explicit forces, v* = v + h·F/m_eff, then the retarding forces as a friction projection of
+    // v*, before the band damping: the damping then sees the braked velocities, as the
+    // continuous equations do. (Projecting after the damping solve made every band coupler
+    // carry h·c·Δa too much force, where Δa is the difference of its neighbours' braking
+    // decelerations: a first-order error in h of 1 % per millisecond on the level run's
+    // quasi-static tension.) What the friction has left of its capacity then takes up what the
+    // damping solve gives a vehicle held at rest, or one it would turn back.
     for i in 0..n {
         let pull_front = if i > 0 { scratch.explicit[i - 1] } else { 0.0 };
         let pull_rear = if i + 1 < n { scratch.explicit[i] } else { 0.0 };
@@ -195,18 +207,8 @@ fn step_impl<const RECORD: bool>(
             }
         };
         let external = inputs.traction[i] - gravity;
-        if record {
-            scratch.external_force[i] = external;
-        }
-        scratch.d_prime[i] =
-            state.velocity[i] + h * (pull_front - pull_rear + external) * train.inverse_inertia[i];
-    }
-    solve_band_damping(train, scratch, h);
-    // Retarding forces by projection, then positions with the new velocities.
-    let mut changed = false;
-    for i in 0..n {
         let v_old = state.velocity[i];
-        let v_star = scratch.d_prime[i];
+        let v_star = v_old + h * (pull_front - pull_rear + external) * train.inverse_inertia[i];
         let brake = inputs.brakes[i].force(v_old);
         let moving_only = if v_old != 0.0 {
             train.resistance[i].force(v_old) + inputs.dynamic_brake[i]
@@ -214,15 +216,33 @@ fn step_impl<const RECORD: bool>(
             0.0
         };
         let capacity = brake + moving_only;
-        let v = apply_friction(v_star, h * capacity * train.inverse_inertia[i]);
+        let impulse = h * capacity * train.inverse_inertia[i];
+        let v = apply_friction(v_star, impulse);
+        scratch.d_prime[i] = v;
+        scratch.friction_capacity[i] = impulse;
+        scratch.friction_used[i] = v_star - v;
         if record {
-            let retarding = (v_star - v) * train.inertia[i] / h;
-            scratch.retarding_force[i] = retarding.abs();
+            scratch.external_force[i] = external;
+            scratch.retarding_force[i] = (v_star - v) * train.inertia[i] / h;
             scratch.brake_share[i] = if capacity > 0.0 {
                 brake / capacity
             } else {
                 0.0
             };
+        }
+    }
+    solve_band_damping(train, scratch, h);
+    // The friction impulse in all, r + r₂, stays within ±capacity: r₂ brings the damped
+    // velocity as near to rest as that allows. Then positions with the new velocities.
+    let mut changed = false;
+    for i in 0..n {
+        let v_old = state.velocity[i];
+        let v_damped = scratch.d_prime[i];
+        let (capacity, used) = (scratch.friction_capacity[i], scratch.friction_used[i]);
+        let v = v_damped - min(max(v_damped, -capacity - used), capacity - used);
+        if record {
+            let retarding = scratch.retarding_force[i] + (v_damped - v) * train.inertia[i] / h;
+            scratch.retarding_force[i] = retarding.abs();
             scratch.external_force[i] -= retarding;
             scratch.acceleration[i] = (v - v_old) / h;
         }

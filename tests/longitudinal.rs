@@ -293,6 +293,40 @@ fn momentum_balance_holds_at_every_step() {
     assert!(checked > 5000);
 }
 
+/// Two equal loaded wagons, the front one braked at a held 300 kPa, the rear one not: once the
+/// slack has closed they decelerate together, and the coupler must carry what makes their
+/// decelerations equal, T = (m₁E₀ − m₀E₁)/(m₀ + m₁) (E the external forces, the realised brake
+/// and resistance). Checked at 1 and 5 ms, to 0.1 % of T: the brake's friction was once
+/// projected after the implicit band damping, which let the damping carry h·c·Δa too much (at
+/// 4 ms the force came out 6 % high, at 1 ms 1.5 %), a first-order error in the step that moved
+/// the level run's peak tension by 0.7 % per millisecond.
+#[test]
+fn issue_23_a_braked_pair_carries_the_quasi_static_coupler_force_at_any_step() {
+    for h in [1e-3, 5e-3] {
+        let mut m = model_of(&[("C80_loaded", 2)]);
+        m.parameters_mut().step_size = h;
+        m.initialize(0.0);
+        m.inputs_mut().bc_pressure[0] = 300e3;
+        m.inputs_mut().bc_pressure[1] = 0.0;
+        let inertia = m.train().inertia.clone();
+        let mut t = 0.0;
+        for check in [15.0, 20.0, 25.0] {
+            while t < check - 1e-9 {
+                m.do_step(t, 0.01).unwrap();
+                t = m.time();
+            }
+            let e = m.last_external_forces();
+            let expected = (inertia[1] * e[0] - inertia[0] * e[1]) / (inertia[0] + inertia[1]);
+            let got = m.data().coupler_force[0];
+            assert!(expected < -10e3, "the pair is in compression: {expected}");
+            assert!(
+                (got - expected).abs() < 1e-3 * expected.abs(),
+                "h = {h} s, t = {t} s: coupler force {got:.1} N, quasi-static {expected:.1} N"
+            );
+        }
+    }
+}
+
 /// Halving the internal step changes the peak tensile and compressive coupler forces by less
 /// than 1 % (MODEL.md §9) on all six line conditions and on the slow-wave level run.
 #[test]
