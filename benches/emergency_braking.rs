@@ -3,7 +3,9 @@
 //! communication steps (the pressures set at every step, as an importer would), default
 //! internal step. Reports simulated seconds per wall-clock second for 100 s (the train stops
 //! after about 60 s and stands for the rest: standstill is part of a real run), and for the
-//! braking phase alone, as the median and the best of several runs.
+//! braking phase alone, as the median and the best of several runs, and the braking phase's
+//! cost per vehicle and internal step in nanoseconds (everything a communication step does,
+//! the pressures set included, over the internal steps it takes).
 //!
 //! `cargo bench --bench emergency_braking` (add `-- --quick` for one run of each).
 #[path = "../tests/common/mod.rs"]
@@ -37,7 +39,9 @@ fn median_and_best(mut values: Vec<f64>) -> (f64, f64) {
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
     let runs = if quick { 1 } else { 7 };
-    let step = default_model().parameters().step_size;
+    let step = default_model().internal_step_limit();
+    let vehicles = default_model().config().vehicle_count() as f64;
+    let internal_steps_per_second = (COMMUNICATION_STEP / step).ceil() / COMMUNICATION_STEP;
     println!(
         "emergency braking from 80 km/h, level track, 212 vehicles, internal step {:.1} ms, \
          communication step {:.0} ms, {runs} runs",
@@ -55,11 +59,13 @@ fn main() {
         let (brk_med, brk_best) = median_and_best(results.iter().map(|r| r.0).collect());
         println!(
             "  brake wave {wave_speed:>5.0} m/s: 100 s run {:>5.0}x real time (median; best {:.0}x); \
-             braking phase to standstill at {stop:.1} s {:>5.0}x (best {:.0}x)",
+             braking phase to standstill at {stop:.1} s {:>5.0}x (best {:.0}x), \
+             {:.1} ns per vehicle and internal step",
             SIMULATED / whole_med,
             SIMULATED / whole_best,
             stop / brk_med,
             stop / brk_best,
+            brk_med / (stop * internal_steps_per_second * vehicles) * 1e9,
         );
     }
 }

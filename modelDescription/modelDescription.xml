@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table of heavy_haul_train (src/variables.rs) for one formation; do not edit by hand -->
-<fmiModelDescription fmiVersion="2.0" modelName="HeavyHaulTrain" guid="{97949c3a-4766-40fe-25c8-1bf4e0dba3b9}" description="Combined 2x10^4 t train: HXD1 + 105 C80 (loaded) + HXD1 + 105 C80 (loaded)" version="0.1.0" license="MIT" generationTool="heavy_haul_train 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HeavyHaulTrain" guid="{0c38fd5e-e706-89cc-8a15-1bbb0ee26c7d}" description="Combined 2x10^4 t train: HXD1 + 105 C80 (loaded) + HXD1 + 105 C80 (loaded)" version="0.1.0" license="MIT" generationTool="heavy_haul_train 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HeavyHaulTrain" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -129,8 +129,8 @@
       <Real unit="N/m" displayUnit="kN/mm" min="100000" max="1e10" start="100000000"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="solver.step_size" valueReference="19" description="Largest internal integration step; each communication step is split into equal internal steps no longer than this" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" displayUnit="ms" min="0.000001" max="0.01" start="0.001"/>
+    <ScalarVariable name="solver.step_size" valueReference="19" description="Largest internal integration step of the longitudinal train; each communication step is split into equal internal steps no longer than this, nor than half the stability limit of the stiffest connection on the lightest vehicle, nor, while focused 3D vehicles run, than 1 ms" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="ms" min="0.000001" max="0.01" start="0.005"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="vehicle[1].bc_pressure" valueReference="20" description="Brake cylinder pressure of vehicle 1 (used when brake.source = 1)" causality="input" variability="continuous">

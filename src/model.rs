@@ -20,9 +20,16 @@ use crate::vehicle::focus::{self, FocusedTrain, VehicleDrive};
 pub const MAX_GRADIENT: f64 = 0.050;
 /// Largest brake cylinder pressure accepted [Pa] (well above any brake system's 450–600 kPa).
 pub const MAX_BC_PRESSURE: f64 = 1.0e6;
-/// Default internal step [s]: converged (halving it moves peak coupler forces by < 1 %, see
-/// `tests/convergence.rs`).
-pub const DEFAULT_STEP_SIZE: f64 = 1.0e-3;
+/// Default internal step of the longitudinal train [s]: converged (halving it moves the peak
+/// coupler forces of the line conditions by < 0.2 %, `default_step_is_converged` in
+/// tests/longitudinal.rs), and a sixth of the default train's stability limit of 32 ms (see
+/// [`Train::stable_step`]).
+pub const DEFAULT_STEP_SIZE: f64 = 5.0e-3;
+/// Longest internal step of the train while focused 3D vehicles run [s]: each internal step
+/// hands the 3D models the train's accelerations, brake and coupler forces, held over it, and
+/// the 3D results were converged with them handed over every millisecond
+/// (`issue_4_the_3d_step_has_converged_on_the_level_braking_run`).
+pub const FOCUS_COUPLING_STEP: f64 = 1.0e-3;
 /// Speed below which a vehicle counts as at rest for `train.stopped` [m/s] (1 mm/s). A braked
 /// vehicle at rest has exactly zero speed; one whose coupler pull just exceeds its holding
 /// capacity may creep at a speed far below this (its draft gears relax through the switching
@@ -30,8 +37,8 @@ pub const DEFAULT_STEP_SIZE: f64 = 1.0e-3;
 pub const STANDSTILL_SPEED: f64 = 1e-3;
 /// Relative tolerance of time comparisons (communication points).
 pub const TIME_TOLERANCE: f64 = 1e-9;
-/// Most internal steps one `do_step` takes: at the default 1 ms, a communication step of up to
-/// 10⁶ s (11.6 days). A longer step is refused instead of running for hours — or, past 2⁶⁴
+/// Most internal steps one `do_step` takes: at 1 ms, a communication step of up to 10⁶ s (11.6
+/// days). A longer step is refused instead of running for hours — or, past 2⁶⁴
 /// internal steps (where the step count saturates), forever.
 pub const MAX_INTERNAL_STEPS: u64 = 1_000_000_000;
 
@@ -603,6 +610,7 @@ impl Model {
     /// Back to the start values of every parameter and input, at time 0.
     pub fn reset(&mut self) {
         self.data.clone_from(&self.start);
+        self.scratch.forget_coupler_split();
         self.rest_step = None;
         self.air_synced = false;
     }
@@ -611,6 +619,7 @@ impl Model {
     /// their slack, running maxima cleared, time `start_time`.
     pub fn initialize(&mut self, start_time: f64) {
         let n = self.config.vehicle_count();
+        self.scratch.forget_coupler_split();
         self.rest_step = None;
         self.data.time = start_time;
         self.data.train = TrainState::uniform(n, self.data.parameters.v0);
@@ -690,6 +699,7 @@ impl Model {
             }
         }
         self.data.train = state;
+        self.scratch.forget_coupler_split();
         self.rest_step = None;
         self.refresh_coupler_forces();
         Ok(())
@@ -732,12 +742,29 @@ impl Model {
     /// Restores a copy made by [`Model::snapshot`] of this formation.
     pub fn restore(&mut self, data: &ModelData) {
         self.data.clone_from(data);
+        self.scratch.forget_coupler_split();
         self.rest_step = None;
         self.air_synced = false;
     }
 
+    /// The longest internal step the next `do_step` takes [s]: the `step_size` parameter, no
+    /// longer than half the stability limit of the train's stiffest connection on its lightest
+    /// vehicle, nor, while focused 3D vehicles run, than [`FOCUS_COUPLING_STEP`]. (The air
+    /// brake alone, `ModelKind::BrakeSystem`, steps by its own intervals: the parameter only.)
+    pub fn internal_step_limit(&self) -> f64 {
+        let p = &self.data.parameters;
+        if self.kind == ModelKind::BrakeSystem {
+            return p.step_size;
+        }
+        let mut limit = p.step_size.min(self.train.stable_step(p.chassis_stiffness));
+        if self.focus.is_some() && p.focus_enabled {
+            limit = limit.min(FOCUS_COUPLING_STEP);
+        }
+        limit
+    }
+
     /// Advances from `t` (which must be the current time) to exactly `t + h`, in equal internal
-    /// steps no longer than the `step_size` parameter.
+    /// steps no longer than [`Model::internal_step_limit`].
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(StepError::BadStepSize(h));
@@ -750,11 +777,12 @@ impl Model {
                 got: t,
             });
         }
-        let steps = internal_step_count(h, self.data.parameters.step_size);
+        let largest = self.internal_step_limit();
+        let steps = internal_step_count(h, largest);
         if steps > MAX_INTERNAL_STEPS {
             return Err(StepError::TooLong {
                 h,
-                max: MAX_INTERNAL_STEPS as f64 * self.data.parameters.step_size,
+                max: MAX_INTERNAL_STEPS as f64 * largest,
             });
         }
         let dt = h / steps as f64;
@@ -774,7 +802,7 @@ impl Model {
         }
         self.backup.0.clone_from(&self.data.train);
         self.backup.1.clone_from(&self.data.peaks);
-        if let Some(f) = self.focus.as_mut() {
+        if let Some(f) = self.focus.as_mut().filter(|_| focus_on) {
             f.read_flat(&self.data.focus.state);
             f.set_friction(self.data.parameters.wheel_rail_friction);
             f.set_irregularity_on(self.data.parameters.irregularity_enabled);
@@ -882,18 +910,24 @@ impl Model {
         // an acceleration computed from it overflows (an unstable run just before its speeds
         // do). Coupler forces are computed first and their peaks recorded only once all is
         // known to be finite.
-        self.backup.2.clone_from(&self.data.coupler_force);
         let fault = self
             .first_non_finite()
             .or_else(|| self.first_non_finite_air(air_on))
             .or_else(|| {
-                self.compute_coupler_forces();
-                self.first_non_finite_output()
+                // Into the spare buffer, which becomes the outputs once all is finite.
+                solver::end_of_step_forces(
+                    &self.train,
+                    &self.data.parameters.connection_law(),
+                    &self.data.train,
+                    &mut self.scratch,
+                    &mut self.backup.2,
+                );
+                self.first_non_finite_output(&self.backup.2)
             });
         if let Some(quantity) = fault {
             self.data.train.clone_from(&self.backup.0);
             self.data.peaks.clone_from(&self.backup.1);
-            self.data.coupler_force.clone_from(&self.backup.2);
+            self.scratch.forget_coupler_split();
             self.rest_step = None;
             self.air_synced = !air_on;
             return Err(StepError::NonFinite {
@@ -901,6 +935,7 @@ impl Model {
                 time: now,
             });
         }
+        std::mem::swap(&mut self.data.coupler_force, &mut self.backup.2);
         self.data.time = t + h;
         if air_on {
             self.finish_air_step();
@@ -1042,6 +1077,9 @@ impl Model {
 
     fn first_non_finite(&self) -> Option<String> {
         let s = &self.data.train;
+        if all_finite(&s.velocity) && all_finite(&s.displacement) {
+            return None;
+        }
         for i in 0..s.velocity.len() {
             if !s.velocity[i].is_finite() {
                 return Some(format!("speed of vehicle {}", i + 1));
@@ -1054,8 +1092,15 @@ impl Model {
     }
 
     /// The first non-finite output of the last internal step, after `compute_coupler_forces`.
-    fn first_non_finite_output(&self) -> Option<String> {
+    fn first_non_finite_output(&self, coupler_force: &[f64]) -> Option<String> {
         let s = &self.scratch;
+        if all_finite(&s.acceleration)
+            && all_finite(&s.retarding_force)
+            && all_finite(&s.brake_share)
+            && all_finite(coupler_force)
+        {
+            return None;
+        }
         for i in 0..s.acceleration.len() {
             if !s.acceleration[i].is_finite() {
                 return Some(format!("acceleration of vehicle {}", i + 1));
@@ -1064,11 +1109,7 @@ impl Model {
                 return Some(format!("brake force of vehicle {}", i + 1));
             }
         }
-        let j = self
-            .data
-            .coupler_force
-            .iter()
-            .position(|f| !f.is_finite())?;
+        let j = coupler_force.iter().position(|f| !f.is_finite())?;
         Some(format!("force of coupler {}", j + 1))
     }
 
@@ -1079,8 +1120,8 @@ impl Model {
         let inputs = &self.data.inputs;
         let n = self.config.vehicle_count();
         let next = &mut self.held_next;
+        let train = &self.train;
         for i in 0..n {
-            let vt = &self.config.vehicles[i];
             let pressure = match p.brake_source {
                 BrakeSource::PerVehicle => Some(inputs.bc_pressure[i]),
                 BrakeSource::Stations => Some(station_pressure_at(&self.train, p, inputs, i)),
@@ -1089,11 +1130,11 @@ impl Model {
             };
             next.brakes[i] = match pressure {
                 Some(pressure) => {
-                    HeldBrake::at_pressure(&vt.brake, pressure, p.shoe_friction_scale)
+                    HeldBrake::at_pressure(&train.brake[i], pressure, p.shoe_friction_scale)
                 }
                 None => self.held.brakes[i],
             };
-            next.gravity[i] = solver::gradient_force(vt.mass, inputs.gradient[i]);
+            next.gravity[i] = solver::gradient_force(train.mass[i], inputs.gradient[i]);
         }
         for (k, &i) in self.config.locomotives.iter().enumerate() {
             let f = inputs.loco_force[k];
@@ -1141,13 +1182,12 @@ impl Model {
     /// The coupler forces of the current state.
     fn compute_coupler_forces(&mut self) {
         let law = self.data.parameters.connection_law();
-        for j in 0..self.config.coupler_count() {
-            let s = &self.data.train;
-            self.data.coupler_force[j] =
-                self.train
-                    .curve(j)
-                    .force(s.stroke(j), s.stroke_rate(j), &law);
-        }
+        solver::coupler_forces(
+            &self.train,
+            &law,
+            &self.data.train,
+            &mut self.data.coupler_force,
+        );
     }
 
     /// The current coupler forces into the running maxima.
@@ -1388,6 +1428,12 @@ fn arg_max(values: &[f64]) -> (f64, usize) {
 
 /// Number of equal internal steps that cover `h` with steps no longer than `max_step` (a step
 /// within 1e-9 relative of the limit counts as fitting, so h = k·max_step gives k steps).
+/// Whether every value is finite: x·0 is 0 for a finite x and NaN otherwise, so one sum over
+/// the slice (which the compiler vectorises) stands for a test and branch per value.
+fn all_finite(values: &[f64]) -> bool {
+    values.iter().fold(0.0, |acc, &x| acc + x * 0.0) == 0.0
+}
+
 pub fn internal_step_count(h: f64, max_step: f64) -> u64 {
     let ratio = h / max_step;
     let n = (ratio * (1.0 - 1e-9)).ceil();

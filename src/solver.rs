@@ -58,6 +58,10 @@ pub struct Scratch {
     pub brake_share: Vec<f64>,
     /// Acceleration of each vehicle over the last step [m/s²].
     pub acceleration: Vec<f64>,
+    /// `Some(law)` while `explicit` and `damping` hold the coupler force split of the state
+    /// the train has (under `law`), computed by [`end_of_step_forces`]: the next step then
+    /// starts from it instead of evaluating the same forces again.
+    split_law: Option<ConnectionLaw>,
 }
 
 impl Scratch {
@@ -74,7 +78,14 @@ impl Scratch {
             retarding_force: vec![0.0; vehicles],
             brake_share: vec![0.0; vehicles],
             acceleration: vec![0.0; vehicles],
+            split_law: None,
         }
+    }
+
+    /// Says that the train's state changed outside [`step`] (or that the forces computed by
+    /// [`end_of_step_forces`] were not taken): the next step evaluates its coupler forces.
+    pub fn forget_coupler_split(&mut self) {
+        self.split_law = None;
     }
 }
 
@@ -188,7 +199,12 @@ fn step_impl<const RECORD: bool>(
 ) -> bool {
     let record = RECORD;
     let n = train.vehicle_count();
-    evaluate_couplers(train, inputs, state, peaks, scratch);
+    // The split end_of_step_forces left is that of this state, and its forces are in the
+    // maxima already (the caller recorded them).
+    if scratch.split_law != Some(inputs.law) {
+        evaluate_couplers(train, inputs, state, peaks, scratch);
+    }
+    scratch.split_law = None;
     // Explicit forces, v* = v + h·F/m_eff, then the retarding forces as a friction projection of
     // v*, before the band damping: the damping then sees the braked velocities, as the
     // continuous equations do. (Projecting after the damping solve made every band coupler
@@ -284,6 +300,45 @@ fn evaluate_couplers(
         } else {
             compression[j]
         };
+    }
+}
+
+/// The coupler forces of the state a step ended in [N] (tension positive), into `force` (one
+/// per coupler), their split kept in `scratch` for the next step (which would evaluate the
+/// same forces at its start). The caller records them in the maxima, or, if it does not take
+/// them, calls [`Scratch::forget_coupler_split`].
+pub fn end_of_step_forces(
+    train: &Train,
+    law: &ConnectionLaw,
+    state: &TrainState,
+    scratch: &mut Scratch,
+    force: &mut [f64],
+) {
+    let n = train.coupler_count();
+    let (u, vel) = (&state.displacement[..n + 1], &state.velocity[..n + 1]);
+    let (of, force) = (&train.connection_of[..n], &mut force[..n]);
+    let (explicit, damping) = (&mut scratch.explicit[..n], &mut scratch.damping[..n]);
+    let curves = &train.connection_curves;
+    for j in 0..n {
+        let v = vel[j] - vel[j + 1];
+        let f = curves[of[j] as usize].force_split(u[j] - u[j + 1], v, law);
+        explicit[j] = f.explicit;
+        damping[j] = f.damping;
+        force[j] = f.explicit + f.damping * v;
+    }
+    scratch.split_law = Some(*law);
+}
+
+/// The coupler forces of a state [N] (tension positive), into `force` (one per coupler).
+pub fn coupler_forces(train: &Train, law: &ConnectionLaw, state: &TrainState, force: &mut [f64]) {
+    let n = train.coupler_count();
+    // Equal-length slices let the compiler drop the bounds checks in the loop.
+    let (u, vel) = (&state.displacement[..n + 1], &state.velocity[..n + 1]);
+    let (of, force) = (&train.connection_of[..n], &mut force[..n]);
+    let curves = &train.connection_curves;
+    for j in 0..n {
+        let v = vel[j] - vel[j + 1];
+        force[j] = curves[of[j] as usize].force(u[j] - u[j + 1], v, law);
     }
 }
 

@@ -520,7 +520,7 @@ impl VariableTable {
         )
         .with_range(1e5, 1e10);
         b.push("solver.step_size".into(), Real, Parameter, Some("s"), Some("ms"),
-            "Largest internal integration step; each communication step is split into equal internal steps no longer than this".into(),
+            "Largest internal integration step of the longitudinal train; each communication step is split into equal internal steps no longer than this, nor than half the stability limit of the stiffest connection on the lightest vehicle, nor, while focused 3D vehicles run, than 1 ms".into(),
             A::StepSize, model).with_range(1e-6, 0.01);
 
         for i in 0..n {

@@ -80,12 +80,17 @@ fn assert_finite(f: &Formation, snap: &Snapshot, when: &str) {
 // ---------------------------------------------------------------------------------------------
 // Numerical faults
 
-/// Legal parameters at the ends of their ranges make the explicit part of the scheme unstable
-/// past full draft-gear stroke: the stiffest chassis (10¹⁰ N/m) with the longest internal step
-/// (10 ms) is far beyond ω·h < 2 for a 20 t wagon; no switching band, the most slack, the top
-/// speed and a fully braked head then drive the gears home. The run diverges within seconds.
+/// Legal parameters at the ends of their ranges once made the explicit part of the scheme
+/// unstable past full draft-gear stroke: the stiffest chassis (10¹⁰ N/m) with the longest
+/// internal step (10 ms) is far beyond ω·h < 2 for a 20 t wagon; no switching band, the most
+/// slack, the top speed and a fully braked head then drove the gears home, and the run
+/// diverged within seconds (an fmi2Discard). Since issue 23 the model steps no longer than
+/// half the stability limit of its stiffest connection on its lightest vehicle: the same runs,
+/// with communication steps of 10 ms to 0.5 s, stay finite at every step for 20 s. (The
+/// discard life cycle itself is tested on a state made non-finite by hand:
+/// `a_non_finite_step_gives_discard_terminated_and_step_failed` in src/fmi/instance.rs.)
 #[test]
-fn an_unstable_run_ends_with_discard_and_never_shows_a_non_finite_output() {
+fn parameters_at_the_ends_of_their_ranges_run_stably() {
     let _s = serial();
     let f = Formation::make(
         &root().join("unstable"),
@@ -95,10 +100,8 @@ fn an_unstable_run_ends_with_discard_and_never_shows_a_non_finite_output() {
             &[1],
         ),
     );
-    let mut discards = 0;
-    let mut quantities = std::collections::BTreeSet::new();
-    for h in [0.01, 0.02, 0.03, 0.05, 0.07, 0.1, 0.2, 0.5] {
-        for ks in [1e10, 5e9, 3e9] {
+    for h in [0.01, 0.05, 0.5] {
+        for ks in [1e10, 3e9] {
             let fmu = Fmu::new(&f);
             unsafe {
                 fmu.ok(fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 0, 0.0), "setup");
@@ -123,13 +126,8 @@ fn an_unstable_run_ends_with_discard_and_never_shows_a_non_finite_output() {
                 "inputs",
             );
             let mut t = 0.0;
-            let mut good = fmu.get_state();
-            let mut status = fmi2OK;
             for _ in 0..(20.0 / h) as usize {
-                status = fmu.step(t, h);
-                if status != fmi2OK {
-                    break;
-                }
+                fmu.ok(fmu.step(t, h), &format!("h = {h}, K_s = {ks}, t = {t}"));
                 t += h;
                 assert_finite(
                     &f,
@@ -137,63 +135,15 @@ fn an_unstable_run_ends_with_discard_and_never_shows_a_non_finite_output() {
                     &format!("h = {h}, K_s = {ks}, t = {t}"),
                 );
                 assert!(fmu.log.take().is_empty());
-                fmu.ok(unsafe { fmi2GetFMUstate(fmu.c, &mut good) }, "save");
             }
-            assert_eq!(status, fmi2Discard, "h = {h}, K_s = {ks}: no divergence");
-            discards += 1;
-            let records = fmu.log.take();
-            assert_eq!(records.len(), 1, "{records:#?}");
-            let m = &records[0].message;
-            assert_eq!(records[0].category, "logStatusDiscard");
-            assert!(
-                m.starts_with("fmi2DoStep: ") && m.contains("non-finite"),
-                "{m}"
-            );
-            let quantity = m
-                .split("non-finite ")
-                .nth(1)
-                .and_then(|s| s.split(';').next())
-                .unwrap();
-            assert!(
-                quantity.ends_with(char::is_numeric)
-                    && (quantity.contains("vehicle") || quantity.contains("coupler")),
-                "{m}"
-            );
-            quantities.insert(quantity.split(" of ").next().unwrap().to_string());
-            // fmi2Terminated, fmi2LastSuccessfulTime at the failed step's start, outputs as
-            // they were, no more steps; terminate, or restore an earlier state and go on.
-            assert!(fmu.terminated());
-            assert_eq!(fmu.last_successful_time(), t);
-            let mut st = -1;
-            fmu.ok(
-                unsafe { fmi2GetStatus(fmu.c, fmi2DoStepStatus, &mut st) },
-                "status",
-            );
-            assert_eq!(st, fmi2Discard);
-            assert_finite(&f, &fmu.snapshot(), "after the discarded step");
-            assert_eq!(fmu.step(t, h), fmi2Error);
-            assert!(fmu.log.take()[0].message.contains("illegal call sequence"));
-            fmu.set_state(good);
-            assert!(!fmu.terminated());
-            fmu.ok(fmu.step(t, h.min(1e-3)), "a short step after the restore");
-            fmu.set_state(good);
-            assert_eq!(fmu.step(t, h), fmi2Discard);
-            fmu.log.take();
-            unsafe { fmu.ok(fmi2Terminate(fmu.c), "terminate after discard") };
-            fmu.free_state(good);
+            // The gears were driven home: past full stroke, on the chassis stiffness.
+            let peak = (1..=10)
+                .map(|j| fmu.reals(&[f.vr(&format!("coupler[{j}].max_compression"))])[0])
+                .fold(0.0, f64::max);
+            println!("h = {h}, K_s = {ks}: peak compression {:.0} kN", peak / 1e3);
+            assert!(peak > 2.27e6, "h = {h}, K_s = {ks}: {peak} N");
         }
     }
-    // Both kinds of fault occur: a speed or position that overflows, and a coupler force or
-    // acceleration that overflows while the state is still finite (an fmi2OK with an
-    // infinite output before this was checked).
-    println!("discards: {discards}, quantities: {quantities:?}");
-    assert!(quantities.iter().any(|q| q == "speed" || q == "position"));
-    assert!(
-        quantities
-            .iter()
-            .any(|q| q == "force" || q == "acceleration"),
-        "{quantities:?}"
-    );
 }
 
 #[test]
@@ -743,7 +693,7 @@ fn wrong_versions_other_formations_and_forged_values_are_refused_with_a_message(
     ];
     // Sanity of the layout: the good bytes hold the values where the cases write.
     let f64_at = |at: usize| f64::from_le_bytes(good[at..at + 8].try_into().unwrap());
-    assert_eq!(f64_at(layout.scalar(10)), 1e-3);
+    assert_eq!(f64_at(layout.scalar(10)), 5e-3);
     assert_eq!(f64_at(layout.scalar(5)), 80.0 / 3.6);
     for (what, bytes, needle) in &cases {
         let m = refused(&fmu, bytes, what);

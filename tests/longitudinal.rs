@@ -328,7 +328,9 @@ fn issue_23_a_braked_pair_carries_the_quasi_static_coupler_force_at_any_step() {
 }
 
 /// Halving the internal step changes the peak tensile and compressive coupler forces by less
-/// than 1 % (MODEL.md §9) on all six line conditions and on the slow-wave level run.
+/// than 0.5 % on all six line conditions and on the slow-wave level run (MODEL.md §9 asks for
+/// 1 %; at the default 5 ms the largest change measured is 0.2 %, the slow wave's compression,
+/// whose run-in impacts are what a longer step resolves worst: 12 % off at 10 ms).
 #[test]
 fn default_step_is_converged() {
     let mut cases: Vec<(String, f64, f64, f64)> = LINE_CONDITIONS
@@ -352,13 +354,13 @@ fn default_step_is_converged() {
         let dt = (full.max_tension - half.max_tension).abs() / half.max_tension;
         let dc = (full.max_compression - half.max_compression).abs() / half.max_compression;
         assert!(
-            dt < 0.01,
+            dt < 0.005,
             "{name}: peak tension {} vs {} kN",
             full.max_tension / 1e3,
             half.max_tension / 1e3
         );
         assert!(
-            dc < 0.01,
+            dc < 0.005,
             "{name}: peak compression {} vs {} kN",
             full.max_compression / 1e3,
             half.max_compression / 1e3

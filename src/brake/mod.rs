@@ -22,6 +22,15 @@ pub fn shoe_force_factor(force_per_shoe: f64) -> f64 {
     0.41 * (k + 200.0) / (4.0 * k + 200.0)
 }
 
+/// [`shoe_force_factor`] at the force per shoe of a total K on `shoes` shoes, with one division
+/// (this runs for every vehicle at every communication step).
+#[inline]
+fn shoe_force_factor_of_total(total: f64, shoes: u32) -> f64 {
+    let k = total * 1e-3;
+    let n = f64::from(shoes.max(1));
+    0.41 * (k + 200.0 * n) / (4.0 * k + 200.0 * n)
+}
+
 /// The speed-dependent factor (v+150)/(2v+150), v in km/h.
 #[inline]
 pub fn speed_factor(speed: f64) -> f64 {
@@ -50,9 +59,8 @@ impl HeldBrake {
         if k <= 0.0 {
             return HeldBrake::default();
         }
-        let per_shoe = k / f64::from(rigging.shoes.max(1));
         HeldBrake {
-            coefficient: friction_scale * shoe_force_factor(per_shoe) * k,
+            coefficient: friction_scale * shoe_force_factor_of_total(k, rigging.shoes) * k,
         }
     }
 
@@ -94,6 +102,15 @@ mod tests {
         assert!(shoe_friction(30e3, 0.0) < phi0);
         // Direction does not matter.
         assert_eq!(speed_factor(-5.0), speed_factor(5.0));
+    }
+
+    #[test]
+    fn the_factor_of_a_total_is_the_factor_per_shoe() {
+        for k in [1e3, 19.4e3 * 8.0, 155.4e3, 400e3] {
+            let direct = shoe_force_factor(k / 8.0);
+            let folded = shoe_force_factor_of_total(k, 8);
+            assert!((direct - folded).abs() < 1e-15, "{direct} {folded}");
+        }
     }
 
     #[test]

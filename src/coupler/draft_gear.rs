@@ -295,6 +295,14 @@ impl ConnectionCurve {
         (fm * scale, fd * scale)
     }
 
+    /// The steepest slope of the loading and unloading curves [N/m].
+    pub fn steepest_slope(&self) -> f64 {
+        self.segments
+            .iter()
+            .map(|s| (s.mean_slope + s.damping_slope).max(s.mean_slope - s.damping_slope))
+            .fold(0.0, f64::max)
+    }
+
     /// Loading-curve force at deflection d [N].
     pub fn loading_force(&self, d: f64) -> f64 {
         let (m, c) = self.mean_and_damping(d);

@@ -8,7 +8,7 @@ pub use resistance::RunningResistance;
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::{TrainConfig, VehicleKind};
+use crate::config::{BrakeRigging, TrainConfig, VehicleKind};
 use crate::coupler::ConnectionCurve;
 
 /// Standard gravity [m/s²].
@@ -25,6 +25,9 @@ pub struct Train {
     pub inverse_inertia: Vec<f64>,
     /// Running resistance of each vehicle.
     pub resistance: Vec<RunningResistance>,
+    /// Brake rigging of each vehicle (here, beside the masses, because the model turns every
+    /// vehicle's pressure into its brake at every communication step).
+    pub brake: Vec<BrakeRigging>,
     /// Track position of each vehicle's centre at t = 0 [m] (head front at 0, train along −s).
     pub initial_position: Vec<f64>,
     /// Distinct connection force laws, and which one each coupler uses.
@@ -32,6 +35,11 @@ pub struct Train {
     pub connection_of: Vec<u16>,
     /// Indices of the locomotives.
     pub locomotives: Vec<usize>,
+    /// The steepest slope of any connection's force curves [N/m] (the chassis stiffness,
+    /// a parameter, comes on top in [`Train::stable_step`]).
+    steepest_curve: f64,
+    /// The smallest inertia of any vehicle [kg].
+    lightest: f64,
 }
 
 impl Train {
@@ -43,6 +51,7 @@ impl Train {
             .map(|v| v.mass * (1.0 + v.rotating_mass_fraction))
             .collect();
         let inverse_inertia = inertia.iter().map(|m| 1.0 / m).collect();
+        let brake = config.vehicles.iter().map(|v| v.brake).collect();
         let resistance = config
             .vehicles
             .iter()
@@ -79,11 +88,19 @@ impl Train {
             .filter(|(_, v)| v.kind == VehicleKind::Locomotive)
             .map(|(i, _)| i)
             .collect();
+        let steepest_curve = connection_curves
+            .iter()
+            .map(ConnectionCurve::steepest_slope)
+            .fold(0.0, f64::max);
+        let lightest = inertia.iter().copied().fold(f64::INFINITY, f64::min);
         Train {
+            steepest_curve,
+            lightest,
             mass,
             inertia,
             inverse_inertia,
             resistance,
+            brake,
             initial_position,
             connection_curves,
             connection_of,
@@ -97,6 +114,17 @@ impl Train {
 
     pub fn coupler_count(&self) -> usize {
         self.connection_of.len()
+    }
+
+    /// Half the stability limit of the explicit coupler stiffness [s]. Symplectic Euler on a
+    /// chain of masses is stable for h·ω_max < 2; Gershgorin's bound on M⁻¹K gives
+    /// ω_max² ≤ 4·k_max/m_min, with k_max the steepest of the curves and the chassis stiffness
+    /// `chassis_stiffness` (which is also the slope of the preload ramp) [N/m]. The band
+    /// damping is implicit and sets no limit. Half the limit, 1/ω_max, keeps a margin for the
+    /// curves' breakpoints: the default train (K_s = 10⁸ N/m, 100 t) gets 15.8 ms.
+    pub fn stable_step(&self, chassis_stiffness: f64) -> f64 {
+        let stiffest = self.steepest_curve.max(chassis_stiffness);
+        (self.lightest / (4.0 * stiffest)).sqrt()
     }
 
     /// The force law of coupler j.
