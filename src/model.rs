@@ -915,7 +915,7 @@ impl Model {
             .or_else(|| self.first_non_finite_air(air_on))
             .or_else(|| {
                 // Into the spare buffer, which becomes the outputs once all is finite.
-                solver::end_of_step_forces(
+                solver::coupler_forces(
                     &self.train,
                     &self.data.parameters.connection_law(),
                     &self.data.train,
@@ -1186,6 +1186,7 @@ impl Model {
             &self.train,
             &law,
             &self.data.train,
+            &mut self.scratch,
             &mut self.data.coupler_force,
         );
     }

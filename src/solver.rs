@@ -59,7 +59,7 @@ pub struct Scratch {
     /// Acceleration of each vehicle over the last step [m/s²].
     pub acceleration: Vec<f64>,
     /// `Some(law)` while `explicit` and `damping` hold the coupler force split of the state
-    /// the train has (under `law`), computed by [`end_of_step_forces`]: the next step then
+    /// the train has (under `law`), computed by [`coupler_forces`]: the next step then
     /// starts from it instead of evaluating the same forces again.
     split_law: Option<ConnectionLaw>,
 }
@@ -83,7 +83,7 @@ impl Scratch {
     }
 
     /// Says that the train's state changed outside [`step`] (or that the forces computed by
-    /// [`end_of_step_forces`] were not taken): the next step evaluates its coupler forces.
+    /// [`coupler_forces`] were not taken): the next step evaluates its coupler forces.
     pub fn forget_coupler_split(&mut self) {
         self.split_law = None;
     }
@@ -199,7 +199,7 @@ fn step_impl<const RECORD: bool>(
 ) -> bool {
     let record = RECORD;
     let n = train.vehicle_count();
-    // The split end_of_step_forces left is that of this state, and its forces are in the
+    // The split coupler_forces left is that of this state, and its forces are in the
     // maxima already (the caller recorded them).
     if scratch.split_law != Some(inputs.law) {
         evaluate_couplers(train, inputs, state, peaks, scratch);
@@ -303,11 +303,11 @@ fn evaluate_couplers(
     }
 }
 
-/// The coupler forces of the state a step ended in [N] (tension positive), into `force` (one
-/// per coupler), their split kept in `scratch` for the next step (which would evaluate the
-/// same forces at its start). The caller records them in the maxima, or, if it does not take
-/// them, calls [`Scratch::forget_coupler_split`].
-pub fn end_of_step_forces(
+/// The coupler forces of the train's state [N] (tension positive; the state a step ended in, or
+/// one set from outside), into `force` (one per coupler), their split kept in `scratch` for the
+/// next step (which would evaluate the same forces at its start). The caller records them in
+/// the maxima, or, if it does not take them, calls [`Scratch::forget_coupler_split`].
+pub fn coupler_forces(
     train: &Train,
     law: &ConnectionLaw,
     state: &TrainState,
@@ -327,19 +327,6 @@ pub fn end_of_step_forces(
         force[j] = f.explicit + f.damping * v;
     }
     scratch.split_law = Some(*law);
-}
-
-/// The coupler forces of a state [N] (tension positive), into `force` (one per coupler).
-pub fn coupler_forces(train: &Train, law: &ConnectionLaw, state: &TrainState, force: &mut [f64]) {
-    let n = train.coupler_count();
-    // Equal-length slices let the compiler drop the bounds checks in the loop.
-    let (u, vel) = (&state.displacement[..n + 1], &state.velocity[..n + 1]);
-    let (of, force) = (&train.connection_of[..n], &mut force[..n]);
-    let curves = &train.connection_curves;
-    for j in 0..n {
-        let v = vel[j] - vel[j + 1];
-        force[j] = curves[of[j] as usize].force(u[j] - u[j + 1], v, law);
-    }
 }
 
 /// Implicit band damping: (M + h·Bᵀ C B)·v = M·v* for each run of consecutive couplers whose
